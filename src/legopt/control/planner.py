@@ -1,0 +1,342 @@
+"""Kinematic trot planner (paper Sec. V-A): gait schedule, base reference, Raibert
+footholds and Catmull-Rom swing trajectories.
+
+Everything here is a pure JAX function of explicit data, so it can be jit-compiled,
+run inside ``lax.scan`` and differentiated with respect to the measured state
+(the footholds depend on the measured base velocity, the lift-off and touchdown
+points on the measured feet).  Task and gait parameters are frozen dataclasses
+holding Python floats; pass them as static arguments (they are hashable).
+
+Conventions: world frame x forward, y left, z up; feet ordered FL, FR, HL, HR.
+No ``stop_gradient`` is used anywhere: the only discontinuities are the contact
+transitions, and those are driven by time alone, so every output is piecewise
+smooth in the state and its derivative is the physically meaningful one (e.g. a
+foot that lands elsewhere really does move the later stance target and the next
+swing's start).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import NamedTuple
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+
+__all__ = [
+    "FEET", "DT", "N_STEPS", "GaitConfig", "TaskSpec", "TASKS", "task",
+    "contact_schedule", "catmull_rom", "catmull_rom_padded",
+    "BaseTarget", "base_reference", "raibert_foothold", "swing_trajectory",
+    "PlannerState", "Targets", "planner_init", "plan",
+]
+
+FEET = ("FL", "FR", "HL", "HR")
+DT = 0.0083        # control/integration step h of the paper, s
+N_STEPS = 508      # steps per task (4.2164 s)
+
+
+@dataclass(frozen=True)
+class GaitConfig:
+    """Trot gait parameters.
+
+    stride_period: 6 strides in the paper's 4.24 s trial.
+    duty_factor:   fraction of a stride a foot is in stance.  0.6 > 0.5 gives two
+                   four-foot-support phases of 0.1 period (~71 ms, ~8 steps) per
+                   stride, so the QP controller hands the weight from one diagonal to
+                   the other gradually instead of within a single step.
+    swing_height:  apex of the swing foot above its lift-off/touchdown line, m.
+    phase_offsets: per foot (FL, FR, HL, HR); FL+HR and FR+HL form the diagonals.
+    raibert_gain:  k of the Raibert velocity-error term, s: the foothold moves by
+                   k (v - v_ref).  0.03 s is the value of MIT's Cheetah-Software
+                   convex-MPC trot; it is deliberately small next to the feed-forward
+                   T_stance/2 = 0.21 s because the whole-body controller already
+                   regulates the base velocity; a large k would feed tracking
+                   noise into the footholds.
+    settle_time:   all four feet stay down for this long at the start (60 steps), so
+                   the controller absorbs the initial-state transient and the height
+                   ramp begins before any foot is lifted.
+    ramp_time:     the base height reference ramps from the initial height over
+                   [0, ramp_time]; the forward-velocity reference ramps from 0 over
+                   [settle_time, settle_time + ramp_time], i.e. once trotting starts.
+    """
+    stride_period: float = 4.24 / 6
+    duty_factor: float = 0.6
+    swing_height: float = 0.08
+    phase_offsets: tuple = (0.0, 0.5, 0.5, 0.0)
+    raibert_gain: float = 0.03
+    settle_time: float = 0.5
+    ramp_time: float = 1.0
+
+    @property
+    def stance_time(self) -> float:
+        return self.duty_factor * self.stride_period
+
+    @property
+    def swing_time(self) -> float:
+        return (1.0 - self.duty_factor) * self.stride_period
+
+
+@dataclass(frozen=True)
+class TaskSpec:
+    """One control task of the paper's Table I."""
+    name: str
+    height: float      # base height reference after the ramp, m
+    velocity: float    # forward (x) velocity reference after the ramp, m/s
+    weight: float      # weight of the task in the overall objective
+    trot: bool         # False: all feet stay in contact (STAND)
+
+
+TASKS = {
+    "stand": TaskSpec("stand", 0.48, 0.0, 0.17, False),
+    "crouched-trot": TaskSpec("crouched-trot", 0.42, 0.0, 0.07, True),
+    "nominal-trot": TaskSpec("nominal-trot", 0.48, 0.4, 0.50, True),
+    "power-trot": TaskSpec("power-trot", 0.48, 0.8, 0.26, True),
+}
+
+
+def task(name: str) -> TaskSpec:
+    """The TaskSpec called ``name``; a ValueError lists the valid names otherwise."""
+    try:
+        return TASKS[name]
+    except KeyError:
+        raise ValueError(f"unknown task {name!r}; valid tasks: {', '.join(TASKS)}") from None
+
+
+# --------------------------------------------------------------------------- schedule
+
+def contact_schedule(t, spec: TaskSpec, cfg: GaitConfig = GaitConfig()):
+    """Time-based contact schedule.
+
+    Returns ``(contact[4], swing_phase[4])``: contact is 1.0 in stance and 0.0 in
+    swing; swing_phase runs 0 -> 1 over a swing and is 0 in stance.  Time alone
+    decides the schedule, so no gradient flows through it (and none should).
+    """
+    t = jnp.asarray(t)
+    dtype = jnp.result_type(t, float)
+    ones = jnp.ones(4, dtype)
+    if not spec.trot:                       # static: STAND never lifts a foot
+        return ones, jnp.zeros(4, dtype)
+    offsets = jnp.asarray(cfg.phase_offsets, dtype)
+    phase = jnp.mod((t - cfg.settle_time) / cfg.stride_period + offsets, 1.0)
+    settling = t < cfg.settle_time
+    stance = settling | (phase < cfg.duty_factor)
+    contact = jnp.where(stance, ones, 0.0)
+    swing_phase = jnp.where(stance, 0.0, (phase - cfg.duty_factor) / (1.0 - cfg.duty_factor))
+    return contact, jnp.clip(swing_phase, 0.0, 1.0)
+
+
+# ---------------------------------------------------------------------- Catmull-Rom
+
+# Uniform Catmull-Rom segment between P1 and P2 (neighbours P0, P3), u in [0, 1]:
+#   p(u) = 1/2 [1 u u^2 u^3] M [P0 P1 P2 P3]^T   (Catmull & Rom 1974)
+# (a NumPy constant: no JAX array may be created at import, before x64 is set)
+_CR = 0.5 * np.array([[0.0, 2.0, 0.0, 0.0],
+                       [-1.0, 0.0, 1.0, 0.0],
+                       [2.0, -5.0, 4.0, -1.0],
+                       [-1.0, 3.0, -3.0, 1.0]])
+
+
+def catmull_rom_padded(points, s):
+    """Uniform Catmull-Rom spline through ``points[1:-1]``; ``points[0]`` and
+    ``points[-1]`` are ghost points that only set the end tangents.
+
+    points: (K+2, d) with K >= 2; s: any shape, clipped to [0, 1] and spread
+    uniformly over the K-1 segments.  Returns ``(pos, dpos/ds, d2pos/ds2)``, each of
+    shape s.shape + (d,).  The spline is C1 (the second derivative jumps at knots);
+    it is linear in the points, hence differentiable with respect to them.
+    """
+    points = jnp.asarray(points)
+    n_seg = points.shape[0] - 3
+    x = jnp.clip(jnp.asarray(s, points.dtype), 0.0, 1.0) * n_seg
+    i = jnp.clip(jnp.floor(x), 0, n_seg - 1).astype(jnp.int32)
+    u = x - i
+    p = points[i[..., None] + jnp.arange(4)]                      # (..., 4, d)
+    one, zero = jnp.ones_like(u), jnp.zeros_like(u)
+    powers = jnp.stack([one, u, u * u, u * u * u], -1)
+    d_powers = jnp.stack([zero, one, 2 * u, 3 * u * u], -1) * n_seg
+    dd_powers = jnp.stack([zero, zero, 2 * one, 6 * u], -1) * n_seg ** 2
+    coef = jnp.asarray(_CR, points.dtype)
+    def ev(pw):
+        return jnp.einsum("...k,kj,...jd->...d", pw, coef, p)
+    return ev(powers), ev(d_powers), ev(dd_powers)
+
+
+def catmull_rom(points, s, ends: str = "reflect"):
+    """Uniform Catmull-Rom spline through all of ``points`` (K, d), K >= 2.
+
+    The end tangents come from ghost points added beyond each end:
+      ends="reflect":   P_-1 = 2 P_0 - P_1, so the end tangent is P_1 - P_0 (the
+                        chord, as if the polygon continued straight);
+      ends="duplicate": P_-1 = P_0, end tangent (P_1 - P_0)/2 (gentler start).
+    (Likewise at the last point.)  See ``catmull_rom_padded`` for s and the outputs.
+    """
+    points = jnp.asarray(points)
+    if ends == "reflect":
+        first, last = 2 * points[0] - points[1], 2 * points[-1] - points[-2]
+    elif ends == "duplicate":
+        first, last = points[0], points[-1]
+    else:
+        raise ValueError(f"ends must be 'reflect' or 'duplicate', got {ends!r}")
+    return catmull_rom_padded(jnp.concatenate([first[None], points, last[None]]), s)
+
+
+# --------------------------------------------------------------------- base reference
+
+class BaseTarget(NamedTuple):
+    pos: jax.Array      # (3,) world position of the base
+    vel: jax.Array      # (3,) exact time derivative of pos
+    acc: jax.Array      # (3,) exact time derivative of vel
+    rpy: jax.Array      # (3,) roll, pitch, yaw: zero (level, facing +x)
+    omega: jax.Array    # (3,) angular velocity: zero
+    domega: jax.Array   # (3,) angular acceleration: zero
+
+
+def _smootherstep(s):
+    """Quintic ramp S(s) = 10s^3 - 15s^4 + 6s^5 on s in [0, 1] (clipped), with S', S''
+    and the integral I(s) = int_0^s S.  S' and S'' vanish at both ends, so a ramp of
+    a position is C2 and a ramp of a velocity has continuous acceleration."""
+    s = jnp.clip(s, 0.0, 1.0)
+    S = s ** 3 * (10 - 15 * s + 6 * s * s)
+    dS = 30 * s * s * (1 - s) ** 2
+    ddS = 60 * s * (1 - s) * (1 - 2 * s)
+    I = s ** 4 * (2.5 - 3 * s + s * s)        # I(1) = 1/2
+    return S, dS, ddS, I
+
+
+def base_reference(t, spec: TaskSpec, cfg: GaitConfig, base0) -> BaseTarget:
+    """Open-loop base reference in time.
+
+    Height: base0[2] -> spec.height with a quintic ramp over [0, ramp_time] (feet all
+    down during the first settle_time, so most of a crouch happens on four feet).
+    Forward velocity: 0 -> spec.velocity with the same ramp over [settle_time,
+    settle_time + ramp_time]; x is its exact integral.  y stays at base0[1];
+    orientation reference is the identity.  We use closed-form quintic ramps rather
+    than a Catmull-Rom curve through (start, end) because a Catmull-Rom segment has
+    non-zero end slopes, which would make the velocity/acceleration references jump.
+    """
+    base0 = jnp.asarray(base0)
+    t = jnp.asarray(t, base0.dtype)
+    T = cfg.ramp_time
+    zeros = jnp.zeros(3, base0.dtype)
+
+    Sz, dSz, ddSz, _ = _smootherstep(t / T)
+    dz = spec.height - base0[2]
+    z, vz, az = base0[2] + dz * Sz, dz * dSz / T, dz * ddSz / T ** 2
+
+    tv = t - cfg.settle_time
+    Sv, dSv, _, Iv = _smootherstep(tv / T)
+    V = spec.velocity
+    x = base0[0] + V * (T * Iv + jnp.maximum(tv - T, 0.0))
+    vx, ax = V * Sv, V * dSv / T
+
+    pos = jnp.stack([x, base0[1] + 0 * x, z])
+    vel = jnp.stack([vx, 0 * vx, vz])
+    acc = jnp.stack([ax, 0 * ax, az])
+    return BaseTarget(pos, vel, acc, zeros, zeros, zeros)
+
+
+# ------------------------------------------------------------------- feet, footholds
+
+def raibert_foothold(hip_pos_world, base_vel, vel_ref, time_to_touchdown, ground_z,
+                     cfg: GaitConfig):
+    """Raibert heuristic footholds (4, 3).
+
+    x, y = hip predicted at touchdown (hip + v_ref * time_to_touchdown)
+           + T_stance/2 * v_ref + k (v - v_ref);   z = ground_z.
+    The feed-forward term centres the stance under the hip; the feedback term steps
+    in the direction of excess velocity to brake it.
+    hip_pos_world (4,3), base_vel (3,), vel_ref (3,), time_to_touchdown (4,),
+    ground_z (4,).
+    """
+    v, v_ref = base_vel[:2], vel_ref[:2]
+    xy = (hip_pos_world[:, :2] + v_ref * time_to_touchdown[:, None]
+          + 0.5 * cfg.stance_time * v_ref + cfg.raibert_gain * (v - v_ref))
+    return jnp.concatenate([xy, ground_z[:, None]], axis=1)
+
+
+def swing_trajectory(liftoff, foothold, swing_phase, cfg: GaitConfig):
+    """Swing-foot position, velocity and acceleration, (4, 3) each.
+
+    A Catmull-Rom spline through lift-off L -> apex A -> foothold F, with A the
+    midpoint of L and F raised by swing_height.  Both ghost points are A itself,
+    so the tangent at L is (A - A)/2 = 0 and likewise at F: the foot leaves and
+    lands with zero velocity (vertical and horizontal), matching the stance foot at
+    rest, and with level ground (F_z = L_z) the apex tangent is horizontal and z
+    rises monotonically to exactly swing_height.  The derivatives treat F as fixed
+    over the step; at steady state the Raibert prediction keeps F (nearly) still.
+    """
+    apex = 0.5 * (liftoff + foothold) + jnp.array([0.0, 0.0, cfg.swing_height], liftoff.dtype)
+    points = jnp.stack([apex, liftoff, apex, foothold, apex], axis=1)     # (4, 5, 3)
+    pos, dpos, ddpos = jax.vmap(catmull_rom_padded)(points, swing_phase)
+    sdot = 1.0 / cfg.swing_time          # swing_phase is linear in time: no s-ddot term
+    return pos, dpos * sdot, ddpos * sdot ** 2
+
+
+# ------------------------------------------------------------------------- planner
+
+class PlannerState(NamedTuple):
+    liftoff_pos: jax.Array    # (4, 3) measured foot position at the last lift-off
+    stance_pos: jax.Array     # (4, 3) measured foot position at the last touchdown
+    prev_contact: jax.Array   # (4,) contact flag of the previous call (1.0 / 0.0)
+    ground_z: jax.Array       # (4,) ground height under each foot: its initial z
+
+
+class Targets(NamedTuple):
+    base: BaseTarget
+    feet_pos: jax.Array       # (4, 3) world-frame foot position targets
+    feet_vel: jax.Array       # (4, 3)
+    feet_acc: jax.Array       # (4, 3)
+    contact: jax.Array        # (4,) 1.0 stance, 0.0 swing
+
+
+def planner_init(feet_pos) -> PlannerState:
+    """All feet in stance where they stand; their heights define the (flat) ground."""
+    feet_pos = jnp.asarray(feet_pos)
+    return PlannerState(feet_pos, feet_pos, jnp.ones(4, feet_pos.dtype), feet_pos[:, 2])
+
+
+def plan(state: PlannerState, t, spec: TaskSpec, cfg: GaitConfig, base_pos, base_vel,
+         hip_pos_world, feet_pos, base0):
+    """One planner step: ``(new_state, Targets)``.
+
+    state: PlannerState from the previous call (or planner_init); t: time, s;
+    base_pos (3,), base_vel (3,): measured base; hip_pos_world (4,3): measured hip
+    positions; feet_pos (4,3): measured feet; base0 (3,): initial base position
+    that anchors the open-loop base reference.  base_pos is accepted so the
+    interface carries the full measured base state, but the base reference is
+    deliberately open loop (a reference re-anchored at the measurement would let
+    tracking errors accumulate unpunished).
+
+    Stance feet: target = where the foot touched down (recorded at the swing ->
+    stance transition), zero velocity and acceleration.  Swing feet: the
+    Catmull-Rom swing toward the Raibert foothold, re-evaluated every step from
+    the current measured velocity.
+    """
+    del base_pos
+    base = base_reference(t, spec, cfg, base0)
+    contact, swing_phase = contact_schedule(t, spec, cfg)
+
+    was_down, is_down = state.prev_contact > 0.5, contact > 0.5
+    lifted = (was_down & ~is_down)[:, None]
+    landed = (~was_down & is_down)[:, None]
+    liftoff_pos = jnp.where(lifted, feet_pos, state.liftoff_pos)
+    stance_pos = jnp.where(landed, feet_pos, state.stance_pos)
+
+    time_to_touchdown = (1.0 - swing_phase) * cfg.swing_time
+    # Foothold height: the ground under the foot as seen at planner_init, not the
+    # lift-off z.  The touchdown point is the measured foot one step before the
+    # spline ends, a fraction of a mm above the foothold; chaining footholds through
+    # lift-off heights would let that error ratchet the ground up stride by stride.
+    foothold = raibert_foothold(hip_pos_world, base_vel, base.vel, time_to_touchdown,
+                                state.ground_z, cfg)
+    sw_pos, sw_vel, sw_acc = swing_trajectory(liftoff_pos, foothold, swing_phase, cfg)
+
+    down = is_down[:, None]
+    targets = Targets(
+        base=base,
+        feet_pos=jnp.where(down, stance_pos, sw_pos),
+        feet_vel=jnp.where(down, 0.0, sw_vel),
+        feet_acc=jnp.where(down, 0.0, sw_acc),
+        contact=contact,
+    )
+    return PlannerState(liftoff_pos, stance_pos, contact, state.ground_z), targets

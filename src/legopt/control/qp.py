@@ -1,0 +1,225 @@
+"""Dense primal-dual interior-point QP solver in JAX, differentiable in both modes.
+
+Solves
+
+    minimize ½ zᵀQz + cᵀz   subject to   A z = b,   G z ≤ l
+
+with Q symmetric positive definite and A of full row rank.
+
+Method: Mehrotra's predictor-corrector primal-dual interior-point method
+(S. Mehrotra, "On the implementation of a primal-dual interior point method",
+SIAM J. Optim. 2(4), 1992; see also Nocedal & Wright, *Numerical Optimization*,
+2nd ed., §16.6 and Alg. 14.3).  Each Newton step eliminates the slacks and
+inequality multipliers (W = diag(nu/s)) and solves the reduced KKT system
+[[Q + GᵀWG, Aᵀ], [A, 0]] by a Cholesky factor of H = Q + GᵀWG and a Cholesky
+factor of the Schur complement A H⁻¹ Aᵀ; both factors serve the predictor and
+the corrector.
+
+The iteration is run a fixed number of times (so it jits, vmaps and scans) and
+deliberately stops at the *relaxed* central point s∘nu = kappa instead of
+s∘nu = 0: the complementarity target never goes below kappa.  The solution
+map is then smooth, and its derivatives stay informative at active bounds
+(this is the idea of OptNet / differentiable log-barrier layers: Amos & Kolter,
+"OptNet", ICML 2017).
+
+Derivatives are given by the implicit function theorem on the relaxed KKT
+conditions at the returned point,
+
+    Q z + c + Aᵀy + Gᵀnu = 0,   A z − b = 0,   G z + s − l = 0,   s∘nu = kappa,
+
+through a `jax.custom_jvp` rule whose tangent map is linear in the input
+tangents (factors depend on the primal solution only), so JAX obtains reverse
+mode by transposing it.  The iterations themselves are never differentiated.
+"""
+
+from __future__ import annotations
+
+from functools import partial
+from typing import NamedTuple
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+from jax.scipy.linalg import cho_solve, solve_triangular
+
+Array = jax.Array
+
+_STEP_TO_BOUNDARY = 0.99
+
+
+class QPError(RuntimeError):
+    """The QP solution did not converge (or is not finite)."""
+
+
+class QPSolution(NamedTuple):
+    z: Array  # primal solution
+    y: Array  # equality multipliers
+    nu: Array  # inequality multipliers (> 0)
+    s: Array  # inequality slacks (l - G z, > 0)
+    primal_residual: Array  # scalar, max(|Az - b|, |Gz + s - l|) >= max(Gz - l, 0)
+    dual_residual: Array  # scalar, |Qz + c + Aᵀy + Gᵀnu|_inf
+    gap: Array  # scalar, mean(s*nu)  (≈ kappa at convergence, by design)
+    complementarity: Array  # scalar, |s*nu - kappa|_inf: distance from the relaxed central point
+
+
+class _Factors(NamedTuple):
+    L: Array  # chol(Q + Gᵀ W G)
+    X: Array  # L⁻¹ Aᵀ
+    M: Array  # chol(A H⁻¹ Aᵀ) = chol(XᵀX)
+
+
+def _factor(Q, A, G, w):
+    L = jnp.linalg.cholesky(Q + (G.T * w) @ G)
+    X = solve_triangular(L, A.T, lower=True)
+    M = jnp.linalg.cholesky(X.T @ X)
+    return _Factors(L, X, M)
+
+
+def _solve_reduced(f, r1, r2):
+    """Solve [[H, Aᵀ], [A, 0]] [dz; dy] = [r1; r2] by the Schur complement."""
+    v = solve_triangular(f.L, r1, lower=True)
+    dy = cho_solve((f.M, True), f.X.T @ v - r2)
+    dz = solve_triangular(f.L, v - f.X @ dy, lower=True, trans="T")
+    return dz, dy
+
+
+def _newton(f, G, s, nu, r_d, r_p, r_i, r_c=None):
+    """Newton step for  Q dz + Aᵀdy + Gᵀdnu = -r_d,  A dz = -r_p,
+    G dz + ds = -r_i,  nu∘ds + s∘dnu = -r_c  (r_c=None means 0)."""
+    t = (nu / s) * r_i
+    if r_c is not None:
+        t = t - r_c / s
+    dz, dy = _solve_reduced(f, -r_d - G.T @ t, -r_p)
+    ds = -r_i - G @ dz
+    dnu = -(nu * ds) / s
+    if r_c is not None:
+        dnu = dnu - r_c / s
+    return dz, dy, ds, dnu
+
+
+def _max_step(x, dx):
+    """Largest alpha in (0, inf] with x + alpha dx >= 0 (x > 0)."""
+    neg = dx < 0
+    return jnp.min(jnp.where(neg, -x / jnp.where(neg, dx, -1.0), jnp.inf), initial=jnp.inf)
+
+
+def _mean(x):
+    # p = 0 must not give NaN.
+    return jnp.sum(x) / max(x.shape[-1], 1)
+
+
+def _residuals(Q, c, A, b, G, l, z, y, nu, s, kappa):
+    inf = partial(jnp.max, initial=0.0)
+    primal = jnp.maximum(inf(jnp.abs(A @ z - b)), inf(jnp.abs(G @ z + s - l)))
+    dual = inf(jnp.abs(Q @ z + c + A.T @ y + G.T @ nu))
+    return primal, dual, _mean(s * nu), inf(jnp.abs(s * nu - kappa))
+
+
+def _ipm(Q, c, A, b, G, l, iterations, kappa):
+    n, m, p = Q.shape[0], A.shape[0], G.shape[0]
+    dtype = Q.dtype
+
+    # Start from the equality-constrained minimiser; slacks are pushed to >= 1
+    # so that the first iterate is well inside the cone.
+    f0 = _factor(Q, A, G, jnp.zeros(p, dtype))
+    z0, y0 = _solve_reduced(f0, -c, b)
+    s0 = jnp.maximum(l - G @ z0, 1.0)
+    nu0 = jnp.ones(p, dtype)
+
+    def body(_, state):
+        z, y, nu, s = state
+        r_d = Q @ z + c + A.T @ y + G.T @ nu
+        r_p = A @ z - b
+        r_i = G @ z + s - l
+        f = _factor(Q, A, G, nu / s)
+        sn = s * nu
+        mu = _mean(sn)
+
+        # Predictor: Newton step toward s∘nu = kappa (not 0), so the relaxed
+        # central point is a fixed point of the whole iteration.
+        _, _, ds_a, dnu_a = _newton(f, G, s, nu, r_d, r_p, r_i, sn - kappa)
+        a_aff = jnp.minimum(1.0, jnp.minimum(_max_step(s, ds_a), _max_step(nu, dnu_a)))
+        mu_aff = _mean((s + a_aff * ds_a) * (nu + a_aff * dnu_a))
+        excess = mu - kappa
+        ratio = jnp.where(excess > 0, (mu_aff - kappa) / jnp.where(excess > 0, excess, 1.0), 0.0)
+        sigma = jnp.clip(ratio, 0.0, 1.0) ** 3
+        target = kappa + sigma * jnp.maximum(excess, 0.0)
+
+        # Corrector: centring plus Mehrotra's second-order term, same factors.
+        dz, dy, ds, dnu = _newton(f, G, s, nu, r_d, r_p, r_i, sn + ds_a * dnu_a - target)
+        alpha = jnp.minimum(
+            1.0, _STEP_TO_BOUNDARY * jnp.minimum(_max_step(s, ds), _max_step(nu, dnu))
+        )
+        new = (z + alpha * dz, y + alpha * dy, nu + alpha * dnu, s + alpha * ds)
+
+        # A breakdown (e.g. an infeasible problem driving W to overflow) keeps
+        # the last finite iterate, whose residuals then report the failure.
+        ok = jnp.all(jnp.array([jnp.all(jnp.isfinite(v)) for v in new]))
+        return tuple(jnp.where(ok, v, v0) for v, v0 in zip(new, state))
+
+    z, y, nu, s = jax.lax.fori_loop(0, iterations, body, (z0, y0, nu0, s0))
+    return z, y, nu, s
+
+
+@partial(jax.custom_jvp, nondiff_argnums=(6, 7))
+def _solve(Q, c, A, b, G, l, iterations, kappa):
+    z, y, nu, s = _ipm(Q, c, A, b, G, l, iterations, kappa)
+    return QPSolution(z, y, nu, s, *_residuals(Q, c, A, b, G, l, z, y, nu, s, kappa))
+
+
+@_solve.defjvp
+def _solve_jvp(iterations, kappa, primals, tangents):
+    Q, c, A, b, G, l = primals
+    dQ, dc, dA, db, dG, dl = tangents
+    sol = _solve(Q, c, A, b, G, l, iterations, kappa)
+    z, y, nu, s = sol.z, sol.y, sol.nu, sol.s
+
+    # Implicit function theorem: the linearised relaxed KKT system has the same
+    # matrix as a Newton step at the solution (with nu∘ds + s∘dnu = 0).
+    f = _factor(Q, A, G, nu / s)
+    r_d = dQ @ z + dc + dA.T @ y + dG.T @ nu
+    r_p = dA @ z - db
+    r_i = dG @ z - dl
+    dz, dy, ds, dnu = _newton(f, G, s, nu, r_d, r_p, r_i)
+    zero = jnp.zeros_like(sol.primal_residual)  # diagnostics carry no derivative
+    return sol, QPSolution(dz, dy, dnu, ds, zero, zero, zero, zero)
+
+
+def solve_qp(Q, c, A, b, G, l, *, iterations: int = 20, kappa: float = 1e-6) -> QPSolution:
+    """Solve min ½zᵀQz + cᵀz s.t. Az = b, Gz ≤ l to the relaxed point s∘nu = kappa.
+
+    Shapes: Q (n, n), c (n,), A (m, n), b (m,), G (p, n), l (p,); m or p may be 0.
+    `iterations` is a static iteration count; `kappa` a static barrier floor.
+    Differentiable (forward and reverse) w.r.t. all array arguments.  Check the
+    residual fields (or call `check_solution`) before trusting the result.
+    """
+    dtype = jnp.result_type(float, Q, c, A, b, G, l)
+    Q, c, A, b, G, l = (jnp.asarray(x, dtype) for x in (Q, c, A, b, G, l))
+    # The Cholesky factorisation only sees the symmetric part; make the
+    # residuals and derivatives see the same matrix.
+    Q = 0.5 * (Q + Q.T)
+    return _solve(Q, c, A, b, G, l, int(iterations), float(kappa))
+
+
+def check_solution(sol: QPSolution, tol: float = 1e-6) -> None:
+    """Host-side check; raises QPError naming the failing quantity.
+
+    Works for a batch (vmapped) solution as well: the worst entry is reported.
+    """
+    for name in ("z", "y", "nu", "s"):
+        v = np.asarray(getattr(sol, name))
+        if not np.all(np.isfinite(v)):
+            raise QPError(f"QP solution not finite: {name} contains NaN/inf")
+    for label, name in (
+        ("primal residual", "primal_residual"),
+        ("dual residual", "dual_residual"),
+        ("complementarity residual |s*nu - kappa|", "complementarity"),
+    ):
+        v = np.asarray(getattr(sol, name))
+        worst = float(np.max(v)) if v.size else 0.0
+        if not np.all(np.isfinite(v)):
+            raise QPError(f"QP not converged: {label} is not finite")
+        if worst > tol:
+            raise QPError(f"QP not converged: {label} {worst:.1e} > {tol:.0e}")
+    if np.any(np.asarray(sol.s) < 0) or np.any(np.asarray(sol.nu) < 0):
+        raise QPError("QP solution invalid: negative slack or multiplier")

@@ -1,0 +1,254 @@
+"""Dog V3: two-link front legs (as Dog V2 baseline) and three-segment hind legs driven
+through two planar closed chains (paper §VI-B, Fig. 4 right; DESIGN.md).
+
+Hind leg, in its sagittal plane (H = hip at the origin):
+
+* femur a3 (H→K) carries the lever b1 at +π/2 from its direction (pivot K);
+* tibia b2 (K→P) carries the knee lever a4 at π from its direction;
+* foot f = L0 − a3 − b2 (P→F) carries the lever b3 at +π/2 from its direction;
+* crank a1 pivots at T = H + a2·(cos ξ, sin ξ), fixed in the leg frame (actuated);
+* upper coupler a5 joins the crank tip C to the knee-lever tip D — the upper five-bar
+  T–C–D–K–H–T (a four-bar when a2 = 0; a parallelogram when also a1 = a4, a3 = a5);
+* lower coupler b4 joins the b1 tip E to the b3 tip G — the lower four-bar K–E–G–P
+  (a pantograph keeping the foot parallel to the femur when b1 = b3, b2 = b4).
+
+Actuated: HAA, H and T; the knee K, ankle P and both coupler joints are passive. Each
+loop is cut at its coupler's far end (sites `*_coupler_end` ≡ `knee_lever` /
+`ankle_lever`), leaving 7 hinges − 4 closure equations = 3 degrees of freedom.
+Link masses are constant (femur 0.90, shank 0.60, foot 0.40, crank 0.10, upper coupler
+0.20, lower coupler 0.17 kg); as in the paper, rotational inertias are computed once at
+the default design and kept, while each centre of mass stays at its link's middle.
+"""
+
+from __future__ import annotations
+
+import jax.numpy as jnp
+import numpy as np
+
+from ..errors import InfeasibleDesignError
+from ..model.tree import PITCH_AXIS, ROLL_AXIS
+from .base import Parameter, Robot
+from .quadruped import (
+    DOWN,
+    FOOT_RADIUS,
+    L0,
+    LEGS,
+    NOMINAL_HEIGHT,
+    BodyGeom,
+    LegTemplate,
+    assemble_geometry,
+    assemble_topology,
+    base_body,
+    haa_body,
+    rod,
+    two_link_geometry,
+    two_link_ik,
+    two_link_template,
+)
+
+MM = 1e-3
+PARAMETERS = (
+    Parameter("a1", 60 * MM, 0.02, 0.30, "m", "crank T→C"),
+    Parameter("a2", 0.0, 0.0, 0.15, "m", "ground link H→T (0: T and H coaxial)"),
+    Parameter("a3", 200 * MM, 0.08, 0.36, "m", "femur H→K"),
+    Parameter("a4", 60 * MM, 0.02, 0.30, "m", "knee lever on the tibia, at π from it"),
+    Parameter("a5", 200 * MM, 0.05, 0.40, "m", "upper coupler C→D"),
+    Parameter("xi", 0.0, 0.0, 2 * np.pi, "rad", "direction of the ground link H→T from the leg's x-axis"),
+    Parameter("b1", 50 * MM, 0.02, 0.30, "m", "lever on the femur at K, +π/2 from it"),
+    Parameter("b2", 160 * MM, 0.05, 0.36, "m", "tibia K→P"),
+    Parameter("b3", 50 * MM, 0.02, 0.30, "m", "lever on the foot at P, +π/2 from it"),
+    Parameter("b4", 160 * MM, 0.05, 0.40, "m", "lower coupler E→G"),
+)
+NAMES = tuple(p.name for p in PARAMETERS)
+MIN_FOOT = 0.02  # shortest admissible foot segment f = L0 − a3 − b2
+
+# Initial designs of Table II (mm, rad), DESIGN.md.
+_TABLE = {
+    "V3-SMAV+": (60, 0, 200, 60, 200, 0.0, 50, 160, 50, 160),
+    "V3-PQ+": (60, 0, 200, 60, 200, 0.0, 50, 160, 50, 160),
+    "V3-SMAV": (80, 40, 200, 70, 200, 5.9, 60, 160, 60, 160),
+    "V3-PZR": (80, 40, 200, 70, 200, 5.9, 60, 160, 60, 160),
+    "V3-PQ": (70, 50, 200, 70, 200, 3.8, 60, 160, 60, 160),
+    "V3-PZR+": (70, 0, 200, 70, 200, 0.0, 60, 160, 60, 160),
+}
+PRESETS = {
+    run: {n: (v if n == "xi" else v * MM) for n, v in zip(NAMES, vals)} for run, vals in _TABLE.items()
+}
+
+MASSES = {"femur": 0.90, "tibia": 0.60, "foot": 0.40, "crank": 0.10, "upper_coupler": 0.20, "lower_coupler": 0.17}
+
+HIND_TEMPLATE = LegTemplate(
+    bodies=(
+        ("hip", "HAA", "", ROLL_AXIS, True),
+        ("femur", "H", "hip", PITCH_AXIS, True),
+        ("tibia", "K", "femur", PITCH_AXIS, False),
+        ("foot", "P", "tibia", PITCH_AXIS, False),
+        ("lower_coupler", "E", "femur", PITCH_AXIS, False),
+        ("crank", "T", "hip", PITCH_AXIS, True),
+        ("upper_coupler", "C", "crank", PITCH_AXIS, False),
+    ),
+    sites=(
+        ("knee_lever", "tibia"),
+        ("ankle_lever", "foot"),
+        ("foot", "foot"),
+        ("upper_coupler_end", "upper_coupler"),
+        ("lower_coupler_end", "lower_coupler"),
+    ),
+    loops=(
+        ("upper_five_bar", "upper_coupler_end", "knee_lever", ("a1", "a2", "a3", "a4", "a5", "xi")),
+        ("lower_four_bar", "lower_coupler_end", "ankle_lever", ("b1", "b2", "b3", "b4")),
+    ),
+    foot="foot",
+)
+
+TOPOLOGY = assemble_topology(
+    "dog-v3", {leg: (two_link_template() if leg[0] == "F" else HIND_TEMPLATE) for leg in LEGS}
+)
+
+
+def _lengths(p):
+    a1, a2, a3, a4, a5, xi, b1, b2, b3, b4 = (p[i] for i in range(10))
+    return dict(a1=a1, a2=a2, a3=a3, a4=a4, a5=a5, xi=xi, b1=b1, b2=b2, b3=b3, b4=b4, f=L0 - a3 - b2)
+
+
+_REF = _lengths(np.array([p.default for p in PARAMETERS]))
+_REF_LINK = {"femur": "a3", "tibia": "b2", "foot": "f", "crank": "a1", "upper_coupler": "a5", "lower_coupler": "b4"}
+
+
+def _link(body: str, length):
+    """Constant mass and inertia (from the default design), com at the current link's middle."""
+    m, _, inertia = rod(MASSES[body], _REF[_REF_LINK[body]])
+    return m, jnp.array([0.0, 0.0, -0.5]) * length, inertia
+
+
+def hind_leg_geometry(leg: str, p):
+    g = _lengths(p)
+    bodies = [
+        haa_body(leg),
+        BodyGeom((0.0, 0.0, 0.0), *_link("femur", g["a3"])),
+        BodyGeom((g["a3"], DOWN, 0.0), *_link("tibia", g["b2"])),
+        BodyGeom((g["b2"], DOWN, 0.0), *_link("foot", g["f"])),
+        # E = K + b1 at +π/2 from the femur, i.e. (b1, −a3) in the femur frame
+        BodyGeom((jnp.hypot(g["a3"], g["b1"]), jnp.arctan2(-g["a3"], g["b1"]), 0.0), *_link("lower_coupler", g["b4"])),
+        BodyGeom((g["a2"], g["xi"], 0.0), *_link("crank", g["a1"])),
+        BodyGeom((g["a1"], DOWN, 0.0), *_link("upper_coupler", g["a5"])),
+    ]
+    sites = [
+        (g["a4"], DOWN + jnp.pi, 0.0),  # knee lever tip D
+        (g["b3"], DOWN + jnp.pi / 2, 0.0),  # ankle lever tip G
+        (g["f"], DOWN, 0.0),  # foot F
+        (g["a5"], DOWN, 0.0),  # upper coupler end ≡ D
+        (g["b4"], DOWN, 0.0),  # lower coupler end ≡ G
+    ]
+    return bodies, sites
+
+
+def build(p):
+    p = jnp.asarray(p, dtype=float)
+    bodies, sites = [base_body()], []
+    for leg in LEGS:
+        b, s = two_link_geometry(leg, jnp.asarray(0.28), 0.0) if leg[0] == "F" else hind_leg_geometry(leg, p)
+        bodies += b
+        sites += s
+    return assemble_geometry(bodies, sites)
+
+
+def _e(a):
+    return np.array([np.cos(a), np.sin(a)])
+
+
+def _angle(v):
+    return float(np.arctan2(v[1], v[0]))
+
+
+def _circle_point(c1, r1, c2, r2, near, loop, params, what):
+    """The intersection of two circles closest to `near` (the intended assembly mode)."""
+    d = float(np.linalg.norm(c2 - c1))
+    if not abs(r1 - r2) <= d <= r1 + r2:
+        raise InfeasibleDesignError(
+            f"{loop} cannot close at the stance pose: {what} = {d * 1e3:.1f} mm, but the links reach "
+            f"only [{abs(r1 - r2) * 1e3:.1f}, {(r1 + r2) * 1e3:.1f}] mm (parameters {', '.join(params)})",
+            loop=loop,
+            params=params,
+        )
+    a = (r1**2 - r2**2 + d**2) / (2 * d)
+    h = np.sqrt(max(r1**2 - a**2, 0.0))
+    mid = c1 + a * (c2 - c1) / d
+    perp = np.array([-(c2 - c1)[1], (c2 - c1)[0]]) / d
+    cands = [mid + h * perp, mid - h * perp]
+    return min(cands, key=lambda x: np.linalg.norm(x - near))
+
+
+def hind_leg_guess(p, leg: str = "HL"):
+    """Hinge angles (HAA, H, K, P, E, T, C) of the zigzag stance with the foot under the hip.
+
+    Treats the foot as parallel to the femur (exact for a pantograph) to place femur and
+    tibia by two-link inverse kinematics, then closes each loop by intersecting circles,
+    choosing the branch nearest the parallelogram configuration. Newton refines it.
+    """
+    g = {k: float(v) for k, v in _lengths(np.asarray(p, dtype=float)).items()}
+    if g["f"] < MIN_FOOT:
+        raise InfeasibleDesignError(
+            f"{leg} foot segment f = L0 − a3 − b2 = {g['f'] * 1e3:.1f} mm is shorter than {MIN_FOOT * 1e3:.0f} mm "
+            f"(parameters a3, b2)",
+            loop=None,
+            params=("a3", "b2"),
+        )
+    depth = NOMINAL_HEIGHT - FOOT_RADIUS
+    try:
+        phi_f, phi_t = two_link_ik(g["a3"] + g["f"], g["b2"], depth, knee_back=False)
+    except ValueError:
+        raise InfeasibleDesignError(
+            f"{leg} leg cannot put its foot {depth * 1e3:.0f} mm below the hip with a3 + f = "
+            f"{(g['a3'] + g['f']) * 1e3:.1f} mm and b2 = {g['b2'] * 1e3:.1f} mm (parameters a3, b2)",
+            params=("a3", "b2"),
+        ) from None
+    K = g["a3"] * _e(phi_f)
+    P = K + g["b2"] * _e(phi_t)
+    lower, upper = f"{leg}_lower_four_bar", f"{leg}_upper_five_bar"
+    E = K + g["b1"] * _e(phi_f + np.pi / 2)
+    G = _circle_point(P, g["b3"], E, g["b4"], P + g["b3"] * _e(phi_f + np.pi / 2), lower,
+                      ("b1", "b2", "b3", "b4"), "|PE|")
+    phi_foot = _angle(G - P) - np.pi / 2
+    phi_lc = _angle(G - E)
+    T = g["a2"] * _e(g["xi"])
+    D = K + g["a4"] * _e(phi_t + np.pi)
+    C = _circle_point(T, g["a1"], D, g["a5"], T + g["a1"] * _e(phi_t + np.pi), upper,
+                      ("a1", "a2", "a3", "a4", "a5", "xi"), "|TD|")
+    phi_c, phi_cd = _angle(C - T), _angle(D - C)
+    return np.array([0.0, phi_f - DOWN, phi_t - phi_f, phi_foot - phi_t, phi_lc - phi_f, phi_c - DOWN, phi_cd - phi_c])
+
+
+def initial_guess(p):
+    q = []
+    for leg in LEGS:
+        if leg[0] == "F":
+            phi_f, phi_s = two_link_ik(0.28, L0 - 0.28, NOMINAL_HEIGHT - FOOT_RADIUS)
+            q += [0.0, phi_f - DOWN, phi_s - phi_f]
+        else:
+            q += list(hind_leg_guess(p, leg))
+    return np.array(q)
+
+
+def assembly_mode(pos):
+    """Branch signs of each hind-leg loop from world positions of its points (dict name → (3,)).
+
+    Upper: which side of T→D the crank tip C lies on; lower: which side of P→E the point G lies on.
+    """
+
+    def side(a, b, c):
+        u, v = (b - a)[[0, 2]], (c - a)[[0, 2]]
+        return float(np.sign(u[0] * v[1] - u[1] * v[0]))
+
+    return side(pos["T"], pos["D"], pos["C"]), side(pos["P"], pos["E"], pos["G"])
+
+
+DOG_V3 = Robot(
+    "dog-v3",
+    "Dog V3: two-link front legs, three-segment hind legs with an upper five-bar and a lower four-bar",
+    TOPOLOGY,
+    PARAMETERS,
+    build,
+    initial_guess,
+    presets=PRESETS,
+)

@@ -1,0 +1,129 @@
+"""Planar closed kinematic chains (paper §III-B, eq. 3–4), built from the tree.
+
+A loop is cut at one joint: its two sites must coincide. Walking from each site up to
+the bodies' common ancestor gives a chain of planar link vectors ℓ·(cos, sin)(α) whose
+absolute angles are sums of hinge angles plus constant offsets, α = Θq + θ (Θ binary).
+The closure is the paper's
+
+    f_CKC(q, p) = [cos(Θq + θ)ᵀ; sin(Θq + θ)ᵀ] ℓ(p) = 0  ∈ R²,
+
+where a link walked backwards gets θ += π. Because f is a sum of rotated constant
+vectors its derivatives are closed-form: J = ∂f/∂q and J̇u = −Σ ℓ (cos, sin)(α)(Θu)².
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+
+import jax.numpy as jnp
+import numpy as np
+
+from .tree import PITCH_AXIS, Geometry, Topology
+
+# Baumgarte stabilisation (paper §V-A; Siciliano & Khatib eq. 2.110): f̈ + 2α ḟ + β² f = 0.
+BAUMGARTE_ALPHA = 20.0
+BAUMGARTE_BETA = 20.0
+
+
+@dataclass(frozen=True)
+class LoopTerms:
+    """Static description of one loop as eq. 3 terms."""
+
+    theta_rows: np.ndarray  # (n_terms, nj) the binary Θ over hinge coordinates
+    is_site: tuple[bool, ...]  # term's polar comes from a site (True) or a joint placement (False)
+    index: tuple[int, ...]  # site or body index of the term's polar (ℓ, β, y)
+    sign: np.ndarray  # (n_terms,) +1 along branch a, −1 along branch b
+
+
+def _chain(topo: Topology, site: int, stop: int, sign: float, terms: list):
+    body = topo.site_bodies[site]
+    path = topo.ancestors(body)
+    path = path[: path.index(stop)]  # bodies strictly below the common ancestor
+
+    def theta_row(frame):
+        row = np.zeros(topo.nj)
+        for j in topo.ancestors(frame)[: topo.ancestors(frame).index(stop)] if frame != stop else []:
+            if tuple(topo.axes[j]) != PITCH_AXIS:
+                raise ValueError(f"loop through non-planar joint {topo.body_names[j]}")
+            row[j - 1] = 1.0
+        return row
+
+    terms.append((theta_row(body), True, site, sign))
+    for j in path:
+        terms.append((theta_row(topo.parents[j]), False, j, sign))
+
+
+@lru_cache(maxsize=None)
+def loop_terms(topo: Topology) -> tuple[LoopTerms, ...]:
+    out = []
+    for loop in topo.loops:
+        ba, bb = topo.site_bodies[loop.site_a], topo.site_bodies[loop.site_b]
+        common = next(i for i in topo.ancestors(ba) if i in topo.ancestors(bb))
+        terms: list = []
+        _chain(topo, loop.site_a, common, 1.0, terms)
+        _chain(topo, loop.site_b, common, -1.0, terms)
+        rows, is_site, index, sign = zip(*terms)
+        out.append(LoopTerms(np.stack(rows), tuple(is_site), tuple(index), np.array(sign)))
+    return tuple(out)
+
+
+def _angles_lengths(t: LoopTerms, geom: Geometry, q):
+    polar = jnp.stack([geom.site_polar[i] if s else geom.joint_polar[i] for s, i in zip(t.is_site, t.index)])
+    # A link walked backwards is the same vector turned by π: lengths stay positive, as in eq. 3.
+    theta = polar[:, 1] + jnp.where(jnp.asarray(t.sign) < 0, jnp.pi, 0.0)
+    alpha = jnp.asarray(t.theta_rows) @ q[7:] + theta
+    return alpha, polar[:, 0]
+
+
+def closure(topo: Topology, geom: Geometry, q):
+    """f_CKC for every loop, (n_loops, 2), in metres (planar gap between the two sites)."""
+    out = []
+    for t in loop_terms(topo):
+        alpha, ell = _angles_lengths(t, geom, q)
+        out.append(jnp.stack([jnp.cos(alpha) @ ell, jnp.sin(alpha) @ ell]))
+    return jnp.stack(out) if out else jnp.zeros((0, 2))
+
+
+def loop_jacobian(topo: Topology, geom: Geometry, q):
+    """J_CKC, (2·n_loops, nv): rows (x, z) of each loop; the base columns are zero."""
+    rows = []
+    for t in loop_terms(topo):
+        alpha, ell = _angles_lengths(t, geom, q)
+        Th = jnp.asarray(t.theta_rows)
+        jx = (-jnp.sin(alpha) * ell) @ Th
+        jz = (jnp.cos(alpha) * ell) @ Th
+        rows += [jx, jz]
+    if not rows:
+        return jnp.zeros((0, topo.nv))
+    return jnp.concatenate([jnp.zeros((len(rows), 6)), jnp.stack(rows)], axis=1)
+
+
+def loop_bias(topo: Topology, geom: Geometry, q, u):
+    """J̇_CKC u, (2·n_loops,)."""
+    out = []
+    for t in loop_terms(topo):
+        alpha, ell = _angles_lengths(t, geom, q)
+        rate2 = (jnp.asarray(t.theta_rows) @ u[6:]) ** 2
+        out += [-(jnp.cos(alpha) * ell) @ rate2, -(jnp.sin(alpha) * ell) @ rate2]
+    return jnp.stack(out) if out else jnp.zeros((0,))
+
+
+def baumgarte_rhs(topo: Topology, geom: Geometry, q, u, alpha=BAUMGARTE_ALPHA, beta=BAUMGARTE_BETA):
+    """w of the stabilised acceleration form J u̇ = −J̇u − 2α J u − β² f (eq. 4 with Baumgarte)."""
+    J = loop_jacobian(topo, geom, q)
+    f = closure(topo, geom, q).reshape(-1)
+    return -loop_bias(topo, geom, q, u) - 2.0 * alpha * (J @ u) - beta**2 * f
+
+
+def condition_numbers(topo: Topology, geom: Geometry, q):
+    """Condition number σ_max/σ_min of each loop's 2×nv Jacobian (closed form via the 2×2 Gram matrix)."""
+    J = loop_jacobian(topo, geom, q)
+    out = []
+    for k in range(len(topo.loops)):
+        Jk = J[2 * k : 2 * k + 2]
+        G = Jk @ Jk.T
+        tr, det = G[0, 0] + G[1, 1], G[0, 0] * G[1, 1] - G[0, 1] * G[1, 0]
+        disc = jnp.sqrt(jnp.maximum(tr * tr - 4.0 * det, 0.0))
+        out.append(jnp.sqrt((tr + disc) / jnp.maximum(tr - disc, 1e-300)))
+    return jnp.stack(out) if out else jnp.zeros((0,))

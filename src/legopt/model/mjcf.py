@@ -1,0 +1,111 @@
+"""MJCF export of any design, from the same tree that drives our dynamics.
+
+Free-joint base, hinge joints in our body order (depth-first, so qpos/qvel match ours),
+explicit inertials (geoms carry no mass), sphere point feet that alone collide and only
+with the ground, closed loops as site-based `connect` equalities (site anchors follow
+the bodies; body anchors would be frozen at compile time), torque motors limited to
+±60 N m on the actuated hinges, and a keyframe `home` with the solved standing state.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from xml.sax.saxutils import quoteattr
+
+from ..designs.quadruped import TORQUE_LIMIT
+from .tree import Geometry, Topology, joint_positions, site_positions_local
+
+FRICTION = 0.7
+TIMESTEP = 0.002
+
+
+def _f(x) -> str:
+    return " ".join(f"{float(v):.17g}" for v in np.atleast_1d(np.asarray(x, dtype=float)))
+
+
+def to_mjcf(topo: Topology, geom: Geometry, home_qpos=None, timestep: float = TIMESTEP) -> str:
+    r = np.asarray(joint_positions(geom))
+    sites = np.asarray(site_positions_local(geom))
+    mass, com, inertia = (np.asarray(a) for a in (geom.mass, geom.com, geom.inertia))
+    children = {i: [j for j in range(topo.nb) if topo.parents[j] == i] for i in range(topo.nb)}
+    foot_sites = set(topo.feet)
+    lines: list[str] = []
+
+    def inertial(i):
+        I = inertia[i]
+        full = [I[0, 0], I[1, 1], I[2, 2], I[0, 1], I[0, 2], I[1, 2]]
+        return f'<inertial pos="{_f(com[i])}" mass="{_f(mass[i])}" fullinertia="{_f(full)}"/>'
+
+    def body(i, depth):
+        pad = "  " * depth
+        name = topo.body_names[i]
+        pos = r[i] if i > 0 else [0.0, 0.0, 0.5]
+        lines.append(f"{pad}<body name={quoteattr(name)} pos=\"{_f(pos)}\">")
+        if i == 0:
+            lines.append(f'{pad}  <freejoint name="root"/>')
+            lines.append(f'{pad}  <geom name="torso" type="box" size="{_f(np.array(topo.base_size) / 2)}" rgba="0.3 0.4 0.6 1"/>')
+        else:
+            lines.append(f'{pad}  <joint name={quoteattr(topo.joint_names[i - 1])} type="hinge" axis="{_f(topo.axes[i])}"/>')
+        lines.append(f"{pad}  {inertial(i)}")
+        for j in children[i]:  # a capsule from this body's origin to each child joint (visual only)
+            if i > 0 and np.linalg.norm(r[j]) > 1e-9:
+                lines.append(f'{pad}  <geom type="capsule" size="0.015" fromto="0 0 0 {_f(r[j])}" rgba="0.7 0.7 0.7 1"/>')
+        for s, b in enumerate(topo.site_bodies):
+            if b != i:
+                continue
+            sname = topo.site_names[s]
+            lines.append(f'{pad}  <site name={quoteattr(sname)} pos="{_f(sites[s])}" size="0.01"/>')
+            if np.linalg.norm(sites[s]) > 1e-9:
+                lines.append(f'{pad}  <geom type="capsule" size="0.012" fromto="0 0 0 {_f(sites[s])}" rgba="0.8 0.6 0.3 1"/>')
+            if s in foot_sites:
+                lines.append(
+                    f'{pad}  <geom name={quoteattr(sname)} type="sphere" size="{_f(topo.foot_radius)}" pos="{_f(sites[s])}" '
+                    f'contype="0" conaffinity="1" condim="3" friction="{FRICTION} 0.005 0.0001" rgba="0.1 0.1 0.1 1"/>'
+                )
+        for j in children[i]:
+            body(j, depth + 1)
+        lines.append(f"{pad}</body>")
+
+    body(0, 2)
+    worldbody = "\n".join(lines)
+    equality = "\n".join(
+        f'    <connect name={quoteattr(lp.name)} site1={quoteattr(topo.site_names[lp.site_a])} '
+        f'site2={quoteattr(topo.site_names[lp.site_b])}/>'
+        for lp in topo.loops
+    )
+    actuators = "\n".join(
+        f'    <motor name={quoteattr(topo.joint_names[i - 1])} joint={quoteattr(topo.joint_names[i - 1])} '
+        f'ctrlrange="{-TORQUE_LIMIT:g} {TORQUE_LIMIT:g}" ctrllimited="true"/>'
+        for i in range(1, topo.nb)
+        if topo.actuated[i]
+    )
+    key = ""
+    if home_qpos is not None:
+        key = f'  <keyframe>\n    <key name="home" qpos="{_f(home_qpos)}" qvel="{_f(np.zeros(topo.nv))}"/>\n  </keyframe>\n'
+    return f"""<mujoco model={quoteattr(topo.name)}>
+  <compiler angle="radian" inertiafromgeom="false" autolimits="true"/>
+  <option timestep="{timestep:g}" integrator="implicitfast" gravity="0 0 -9.81" cone="pyramidal"/>
+  <default>
+    <geom contype="0" conaffinity="0"/>
+  </default>
+  <worldbody>
+    <light pos="0 0 3" dir="0 0 -1"/>
+    <geom name="ground" type="plane" size="0 0 0.05" contype="1" conaffinity="1" condim="3" friction="{FRICTION} 0.005 0.0001" rgba="0.8 0.85 0.8 1"/>
+{worldbody}
+  </worldbody>
+  <equality>
+{equality}
+  </equality>
+  <actuator>
+{actuators}
+  </actuator>
+{key}</mujoco>
+"""
+
+
+def export_design(robot, p) -> str:
+    """MJCF of a design with keyframe `home` at its solved standing state."""
+    from ..sim.initial_state import solve_initial_state
+
+    report = solve_initial_state(robot, p)
+    return to_mjcf(robot.topology, robot.build(np.asarray(p, dtype=float)), home_qpos=report.q0)

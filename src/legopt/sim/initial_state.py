@@ -1,0 +1,155 @@
+"""The initial state x0(p) of eq. 8: f0(x0, p) = 0, and its sensitivity s0 = dx0/dp (eq. 9).
+
+f0 stacks every loop closure, each foot under its hip at the nominal body height (base
+at (0, 0, 0.48), level), HAA = 0 and zero velocity. It is square in the hinge angles.
+Newton's method solves it from the robot's analytic guess in the intended assembly mode;
+`jax.lax.custom_root` differentiates the root by the implicit function theorem, so
+`jax.jacfwd` / `jax.grad` through `initial_state` give exactly eq. 9 — the Newton
+iterations themselves are never differentiated.
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+
+from ..designs.base import Robot
+from ..designs.quadruped import NOMINAL_HEIGHT
+from ..errors import InfeasibleDesignError
+from ..model import dynamics as dyn
+from ..model import loops
+from ..model.tree import ROLL_AXIS, joint_positions
+
+NEWTON_ITERATIONS = 12
+CLOSURE_TOL = 1e-10
+
+
+def base_pose(height=NOMINAL_HEIGHT):
+    return jnp.array([0.0, 0.0, height, 1.0, 0.0, 0.0, 0.0])
+
+
+def full_q(qj, height=NOMINAL_HEIGHT):
+    return jnp.concatenate([base_pose(height), qj])
+
+
+def stance_residual(robot: Robot, p, qj):
+    """f0 restricted to positions (velocities are zero): loops, feet under hips, HAA = 0."""
+    topo = robot.topology
+    geom = robot.build(p)
+    q = full_q(qj)
+    feet = dyn.site_positions(topo, geom, q)[jnp.array(topo.feet)]
+    hips = joint_positions(geom)[jnp.array([topo.ancestors(topo.site_bodies[s])[-2] for s in topo.feet])]
+    hips_world = hips + q[:3]
+    target_z = topo.foot_radius  # the sphere foot rests on the ground
+    haa = jnp.array([qj[i - 1] for i in range(1, topo.nb) if topo.axes[i] == ROLL_AXIS])
+    return jnp.concatenate([
+        loops.closure(topo, geom, q).reshape(-1),
+        (feet[:, 0] - hips_world[:, 0]),
+        (feet[:, 2] - target_z),
+        haa,
+    ])
+
+
+def _newton(f, x0):
+    def step(_, x):
+        return x - jnp.linalg.solve(jax.jacfwd(f)(x), f(x))
+
+    return jax.lax.fori_loop(0, NEWTON_ITERATIONS, step, x0)
+
+
+def stance_angles(robot: Robot, p, guess):
+    """Hinge angles of the stance pose; derivatives w.r.t. p by the implicit function theorem."""
+    f = lambda qj: stance_residual(robot, p, qj)  # noqa: E731
+    tangent_solve = lambda g, y: jnp.linalg.solve(jax.jacfwd(g)(y), y)  # noqa: E731
+    return jax.lax.custom_root(f, jax.lax.stop_gradient(guess), lambda f_, x0: _newton(f_, x0), tangent_solve)
+
+
+def initial_state(robot: Robot, p, guess):
+    """x0 = (q0, u0) as JAX arrays, differentiable w.r.t. p (guess: `robot.initial_guess(p)`)."""
+    q0 = full_q(stance_angles(robot, p, guess))
+    return q0, jnp.zeros(robot.topology.nv)
+
+
+class StanceReport(NamedTuple):
+    q0: np.ndarray
+    residual: float  # max |f0|
+    loop_residuals: dict  # loop name → max |f_CKC| (m)
+    rank_J_ckc: int
+    dof_per_leg: dict  # leg → hinge count − independent closure rows
+
+
+def solve_initial_state(robot: Robot, p) -> StanceReport:
+    """Host-side: solve, then check closure, rank and assembly mode; raise InfeasibleDesignError if not."""
+    topo = robot.topology
+    p = np.asarray(p, dtype=float)
+    robot.check_bounds(p)
+    guess = robot.initial_guess(p)
+    q0, _ = _initial_state_jit(robot)(jnp.asarray(p), jnp.asarray(guess))
+    q0 = np.asarray(q0)
+    geom = robot.build(p)
+    res = np.asarray(stance_residual(robot, p, q0[7:]))
+    clos = np.asarray(loops.closure(topo, geom, q0))
+    loop_res = {lp.name: float(np.abs(clos[k]).max()) for k, lp in enumerate(topo.loops)}
+    if not np.all(np.isfinite(res)) or np.abs(res).max() > 1e-9:
+        worst = max(loop_res, key=loop_res.get) if loop_res else None
+        lp = next((lp for lp in topo.loops if lp.name == worst), None)
+        raise InfeasibleDesignError(
+            f"stance pose not found (residual {np.abs(res).max():.2e})"
+            + (f"; worst loop {worst} misses by {loop_res[worst]:.2e} m (parameters {', '.join(lp.params)})" if lp else ""),
+            loop=worst,
+            params=lp.params if lp else (),
+        )
+    J = np.asarray(loops.loop_jacobian(topo, geom, q0))
+    rank = int(np.linalg.matrix_rank(J)) if J.size else 0
+    dof = {}
+    for leg_foot in topo.feet:
+        leg = topo.site_names[leg_foot].split("_")[0]
+        hinges = [i for i in range(1, topo.nb) if topo.body_names[i].startswith(leg + "_")]
+        rows = [r for r in range(J.shape[0]) if np.any(J[r, [5 + i for i in hinges]] != 0)]
+        r = int(np.linalg.matrix_rank(J[rows])) if rows else 0
+        dof[leg] = len(hinges) - r
+    _check_assembly_mode(robot, p, guess, q0)
+    return StanceReport(q0, float(np.abs(res).max()), loop_res, rank, dof)
+
+
+def _check_assembly_mode(robot: Robot, p, guess, q0):
+    """Newton must not silently switch linkage branches: compare branch signs with the guess."""
+    if robot.name != "dog-v3":
+        return
+    from ..designs.dog_v3 import assembly_mode
+
+    topo = robot.topology
+    geom = robot.build(p)
+    for q, label in ((full_q(jnp.asarray(guess)), "guess"), (jnp.asarray(q0), "solution")):
+        kin = dyn.kinematics(topo, geom, q)
+        sites = np.asarray(dyn.site_positions(topo, geom, q, kin))
+        body_p = np.asarray(kin.p)
+        modes = {}
+        for leg in ("HL", "HR"):
+            b = lambda n: body_p[topo.body_names.index(f"{leg}_{n}")]  # noqa: E731
+            s = lambda n: sites[topo.site_names.index(f"{leg}_{n}")]  # noqa: E731
+            modes[leg] = assembly_mode(
+                {"T": b("crank"), "C": b("upper_coupler"), "D": s("knee_lever"),
+                 "P": b("foot"), "E": b("lower_coupler"), "G": s("ankle_lever")}
+            )
+        if label == "guess":
+            ref = modes
+    for leg in ("HL", "HR"):
+        for k, name in enumerate(("upper_five_bar", "lower_four_bar")):
+            if modes[leg][k] != ref[leg][k]:
+                raise InfeasibleDesignError(
+                    f"{leg}_{name} flipped assembly mode while solving the stance pose",
+                    loop=f"{leg}_{name}",
+                )
+
+
+_JIT_CACHE: dict = {}
+
+
+def _initial_state_jit(robot: Robot):
+    if robot.name not in _JIT_CACHE:
+        _JIT_CACHE[robot.name] = jax.jit(lambda p, g: initial_state(robot, p, g))
+    return _JIT_CACHE[robot.name]
