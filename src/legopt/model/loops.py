@@ -37,15 +37,20 @@ class LoopTerms:
 
 
 def _chain(topo: Topology, site: int, stop: int, sign: float, terms: list):
+    """Terms from `site` up to the common ancestor `stop`, angles in the leg's planar frame."""
     body = topo.site_bodies[site]
     path = topo.ancestors(body)
     path = path[: path.index(stop)]  # bodies strictly below the common ancestor
+    for j in path:
+        if tuple(topo.axes[j]) != PITCH_AXIS:
+            raise ValueError(f"loop through non-planar joint {topo.joint_names[j - 1]}")
 
     def theta_row(frame):
+        # Absolute planar angle of `frame` in the leg frame: all pitch hinges above it.
         row = np.zeros(topo.nj)
-        for j in topo.ancestors(frame)[: topo.ancestors(frame).index(stop)] if frame != stop else []:
-            if tuple(topo.axes[j]) != PITCH_AXIS:
-                raise ValueError(f"loop through non-planar joint {topo.body_names[j]}")
+        for j in topo.ancestors(frame):
+            if j == 0 or tuple(topo.axes[j]) != PITCH_AXIS:
+                break
             row[j - 1] = 1.0
         return row
 
@@ -77,7 +82,7 @@ def _angles_lengths(t: LoopTerms, geom: Geometry, q):
 
 
 def closure(topo: Topology, geom: Geometry, q):
-    """f_CKC for every loop, (n_loops, 2), in metres (planar gap between the two sites)."""
+    """f_CKC for every loop, (n_loops, 2), in metres: the gap between its sites in the leg's (x, z) plane."""
     out = []
     for t in loop_terms(topo):
         alpha, ell = _angles_lengths(t, geom, q)

@@ -1,0 +1,126 @@
+"""The `legopt` command. Every command accepts --json for machine-readable output."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+from pathlib import Path
+
+import numpy as np
+
+
+def _setup_jax():
+    import jax
+
+    jax.config.update("jax_enable_x64", True)
+    cache = os.environ.get("JAX_COMPILATION_CACHE_DIR", str(Path.home() / ".cache" / "legopt" / "jax"))
+    jax.config.update("jax_compilation_cache_dir", cache)
+    jax.config.update("jax_persistent_cache_min_compile_time_secs", 1.0)
+
+
+def _design(args):
+    from .designs import get_robot, load_design
+
+    robot = get_robot(args.robot)
+    return load_design(robot, args.design)
+
+
+def cmd_info(args) -> dict:
+    from .model import loops
+    from .model.tree import total_mass
+    from .sim.initial_state import solve_initial_state
+
+    design = _design(args)
+    robot, topo = design.robot, design.robot.topology
+    geom = robot.build(design.p)
+    rep = solve_initial_state(robot, design.p)
+    lo, hi = robot.bounds()
+    kappa = np.asarray(loops.condition_numbers(topo, geom, rep.q0))
+    return {
+        "robot": robot.name,
+        "description": robot.description,
+        "nq": topo.nq,
+        "nv": topo.nv,
+        "actuators": topo.nu_act,
+        "actuated_joints": [topo.joint_names[i - 1] for i in range(1, topo.nb) if topo.actuated[i]],
+        "total_mass_kg": float(total_mass(geom)),
+        "body_masses_kg": {n: float(m) for n, m in zip(topo.body_names, np.asarray(geom.mass))},
+        "loops": [lp.name for lp in topo.loops],
+        "closure_residual_m": max(rep.loop_residuals.values(), default=0.0),
+        "loop_residuals_m": rep.loop_residuals,
+        "loop_condition_numbers": {lp.name: float(k) for lp, k in zip(topo.loops, kappa)},
+        "dof_per_leg": rep.dof_per_leg,
+        "params": design.params,
+        "bounds": {par.name: [float(a), float(b), par.unit] for par, a, b in zip(robot.parameters, lo, hi)},
+        "home_qpos": [float(x) for x in rep.q0],
+    }
+
+
+def print_info(d: dict):
+    print(f"{d['robot']}: {d['description']}")
+    print(f"  nq = {d['nq']}, nv = {d['nv']}, actuators = {d['actuators']} ({', '.join(d['actuated_joints'])})")
+    print(f"  total mass {d['total_mass_kg']:.6f} kg")
+    if d["loops"]:
+        print(f"  closed chains: {len(d['loops'])}; closure residual at the stance pose {d['closure_residual_m']:.2e} m")
+        for name in d["loops"]:
+            print(f"    {name:24s} residual {d['loop_residuals_m'][name]:.2e} m, cond(J_CKC) {d['loop_condition_numbers'][name]:.2f}")
+    print(f"  degrees of freedom per leg: {d['dof_per_leg']}")
+    print("  parameters (value [lower, upper]):")
+    for name, v in d["params"].items():
+        lo, hi, unit = d["bounds"][name]
+        print(f"    {name:4s} = {v:8.4f} {unit:3s}  [{lo:g}, {hi:g}]")
+
+
+def cmd_export(args) -> dict:
+    from .model.mjcf import export_design
+
+    design = _design(args)
+    xml = export_design(design.robot, design.p)
+    out = Path(args.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(xml)
+    return {"robot": design.robot.name, "out": str(out), "bytes": len(xml), "params": design.params}
+
+
+def _add_design_args(p):
+    from .designs import DEFAULT_ROBOT
+
+    p.add_argument("--robot", default=DEFAULT_ROBOT, help="dog-v2, dog-v2-femur or dog-v3 (default)")
+    p.add_argument("--design", default=None, help='JSON design file {"robot": ..., "params": {...}} (SI units)')
+    p.add_argument("--json", action="store_true", help="machine-readable output")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="legopt", description=__doc__)
+    sub = parser.add_subparsers(dest="command", required=True)
+    p = sub.add_parser("info", help="describe a design: masses, sizes, loops, closure at the stance pose, bounds")
+    _add_design_args(p)
+    p.set_defaults(run=cmd_info, show=print_info)
+    p = sub.add_parser("export", help="write the MJCF of a design (keyframe 'home' = solved stance)")
+    _add_design_args(p)
+    p.add_argument("--out", required=True, help="output .xml file")
+    p.set_defaults(run=cmd_export, show=lambda d: print(f"wrote {d['out']} ({d['bytes']} bytes)"))
+    return parser
+
+
+def main(argv=None) -> int:
+    from .errors import LegoptError
+
+    args = build_parser().parse_args(argv)
+    _setup_jax()
+    try:
+        result = args.run(args)
+    except LegoptError as e:
+        print(f"legopt {args.command}: error: {e}", file=sys.stderr)
+        return 2
+    if args.json:
+        print(json.dumps(result, indent=2))
+    else:
+        args.show(result)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,57 @@
+"""Shared test utilities: random designs and states, MuJoCo reference quantities."""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+
+from legopt.designs import get_robot
+from legopt.designs.dog_v3 import PRESETS
+from legopt.errors import InfeasibleDesignError
+
+
+def random_designs(robot, n: int, seed: int = 0):
+    """`n` random feasible designs within bounds, around the robot's presets (±20 %)."""
+    rng = np.random.default_rng(seed)
+    lo, hi = robot.bounds()
+    centres = [robot.vector(v) for v in robot.presets.values()] or [robot.defaults()]
+    out = []
+    while len(out) < n:
+        c = centres[len(out) % len(centres)]
+        p = np.clip(c * rng.uniform(0.8, 1.2, size=c.shape) + (c == 0) * rng.uniform(0, 0.02, size=c.shape), lo, hi)
+        try:
+            robot.initial_guess(p)
+        except InfeasibleDesignError:
+            continue
+        out.append(p)
+    return out
+
+
+def random_state(topo, rng):
+    q = np.concatenate([rng.normal(size=3), rng.normal(size=4), rng.uniform(-np.pi, np.pi, size=topo.nj)])
+    q[3:7] /= np.linalg.norm(q[3:7])
+    return q, rng.normal(size=topo.nv)
+
+
+def mujoco_reference(model, data, topo, q, u):
+    """M, h, foot positions, foot Jacobians and J̇u from MuJoCo's C engine."""
+    data.qpos[:] = q
+    data.qvel[:] = u
+    mujoco.mj_forward(model, data)
+    M = np.zeros((model.nv, model.nv))
+    mujoco.mj_fullM(model, data, M)
+    J, Jd, pos = [], [], []
+    for s in topo.feet:
+        sid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, topo.site_names[s])
+        jp, jdp = np.zeros((3, model.nv)), np.zeros((3, model.nv))
+        mujoco.mj_jacSite(model, data, jp, None, sid)
+        mujoco.mj_jacDot(model, data, jdp, None, data.site_xpos[sid], model.site_bodyid[sid])
+        J.append(jp)
+        Jd.append(jdp @ u)
+        pos.append(data.site_xpos[sid].copy())
+    return M, data.qfrc_bias.copy(), np.array(pos), np.array(J), np.array(Jd)
+
+
+ROBOT_NAMES = ("dog-v2", "dog-v2-femur", "dog-v3")
+V3 = get_robot("dog-v3")
+V3_PRESETS = PRESETS
