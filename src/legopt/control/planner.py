@@ -47,11 +47,12 @@ class GaitConfig:
     swing_height:  apex of the swing foot above its lift-off/touchdown line, m.
     phase_offsets: per foot (FL, FR, HL, HR); FL+HR and FR+HL form the diagonals.
     raibert_gain:  k of the Raibert velocity-error term, s: the foothold moves by
-                   k (v - v_ref).  0.03 s is the value of MIT's Cheetah-Software
-                   convex-MPC trot; it is deliberately small next to the feed-forward
-                   T_stance/2 = 0.21 s because the whole-body controller already
-                   regulates the base velocity; a large k would feed tracking
-                   noise into the footholds.
+                   k (v - v_ref).  Over a diagonal pair of point feet the whole-body
+                   controller cannot make a moment about the support line, so lateral
+                   balance must come from foot placement; k ≈ 0.9·√(z/g) (0.2 s at
+                   z = 0.48 m, the capture-point time constant) damps the lateral sway
+                   that grows stride by stride with MIT's convex-MPC value 0.03 s
+                   (measured: Dog V2 fell at 4 s of POWER TROT with 0.03 s).
     settle_time:   all four feet stay down for this long at the start (60 steps), so
                    the controller absorbs the initial-state transient and the height
                    ramp begins before any foot is lifted.
@@ -63,7 +64,7 @@ class GaitConfig:
     duty_factor: float = 0.6
     swing_height: float = 0.08
     phase_offsets: tuple = (0.0, 0.5, 0.5, 0.0)
-    raibert_gain: float = 0.03
+    raibert_gain: float = 0.2
     settle_time: float = 0.5
     ramp_time: float = 1.0
 
@@ -114,12 +115,11 @@ def contact_schedule(t, spec: TaskSpec, cfg: GaitConfig = GaitConfig()):
     t = jnp.asarray(t)
     dtype = jnp.result_type(t, float)
     ones = jnp.ones(4, dtype)
-    if not spec.trot:                       # static: STAND never lifts a foot
-        return ones, jnp.zeros(4, dtype)
     offsets = jnp.asarray(cfg.phase_offsets, dtype)
     phase = jnp.mod((t - cfg.settle_time) / cfg.stride_period + offsets, 1.0)
     settling = t < cfg.settle_time
-    stance = settling | (phase < cfg.duty_factor)
+    # STAND never lifts a foot; `trot` may be a traced flag so one compiled rollout serves every task
+    stance = settling | (phase < cfg.duty_factor) | jnp.logical_not(jnp.asarray(spec.trot, bool))
     contact = jnp.where(stance, ones, 0.0)
     swing_phase = jnp.where(stance, 0.0, (phase - cfg.duty_factor) / (1.0 - cfg.duty_factor))
     return contact, jnp.clip(swing_phase, 0.0, 1.0)

@@ -62,34 +62,54 @@ class QPSolution(NamedTuple):
     complementarity: Array  # scalar, |s*nu - kappa|_inf: distance from the relaxed central point
 
 
+class _Basis(NamedTuple):
+    """Orthonormal split of R^n by the QR factorisation Aᵀ = Y R (Z spans null(A))."""
+
+    Y: Array  # (n, m) range of Aᵀ
+    Z: Array  # (n, n - m) null space of A
+    R: Array  # (m, m) upper triangular
+    ZQZ: Array  # Zᵀ Q Z
+    GZ: Array  # G Z
+
+
 class _Factors(NamedTuple):
-    L: Array  # chol(Q + Gᵀ W G)
-    X: Array  # L⁻¹ Aᵀ
-    M: Array  # chol(A H⁻¹ Aᵀ) = chol(XᵀX)
+    basis: _Basis
+    w: Array  # W = diag(nu / s)
+    L: Array  # chol(Zᵀ (Q + GᵀWG) Z)
 
 
-def _factor(Q, A, G, w):
-    L = jnp.linalg.cholesky(Q + (G.T * w) @ G)
-    X = solve_triangular(L, A.T, lower=True)
-    M = jnp.linalg.cholesky(X.T @ X)
-    return _Factors(L, X, M)
+def _basis(Q, A, G):
+    n, m = A.shape[1], A.shape[0]
+    U, R = jnp.linalg.qr(A.T, mode="complete")
+    Y, Z = U[:, :m], U[:, m:]
+    return _Basis(Y, Z, R[:m], Z.T @ Q @ Z, G @ Z)
 
 
-def _solve_reduced(f, r1, r2):
-    """Solve [[H, Aᵀ], [A, 0]] [dz; dy] = [r1; r2] by the Schur complement."""
-    v = solve_triangular(f.L, r1, lower=True)
-    dy = cho_solve((f.M, True), f.X.T @ v - r2)
-    dz = solve_triangular(f.L, v - f.X @ dy, lower=True, trans="T")
+def _factor(basis, w):
+    GZ = basis.GZ
+    return _Factors(basis, w, jnp.linalg.cholesky(basis.ZQZ + (GZ.T * w) @ GZ))
+
+
+def _solve_reduced(Q, G, f, r1, r2):
+    """Solve [[H, Aᵀ], [A, 0]] [dz; dy] = [r1; r2], H = Q + GᵀWG, in the null space of A."""
+    Y, Z, R = f.basis.Y, f.basis.Z, f.basis.R
+
+    def H(v):
+        return Q @ v + G.T @ (f.w * (G @ v))
+
+    dz = Y @ solve_triangular(R, r2, trans="T")  # A dz = Rᵀ Yᵀ dz = r2
+    dz = dz + Z @ cho_solve((f.L, True), Z.T @ (r1 - H(dz)))
+    dy = solve_triangular(R, Y.T @ (r1 - H(dz)))
     return dz, dy
 
 
-def _newton(f, G, s, nu, r_d, r_p, r_i, r_c=None):
+def _newton(Q, G, f, s, nu, r_d, r_p, r_i, r_c=None):
     """Newton step for  Q dz + Aᵀdy + Gᵀdnu = -r_d,  A dz = -r_p,
     G dz + ds = -r_i,  nu∘ds + s∘dnu = -r_c  (r_c=None means 0)."""
     t = (nu / s) * r_i
     if r_c is not None:
         t = t - r_c / s
-    dz, dy = _solve_reduced(f, -r_d - G.T @ t, -r_p)
+    dz, dy = _solve_reduced(Q, G, f, -r_d - G.T @ t, -r_p)
     ds = -r_i - G @ dz
     dnu = -(nu * ds) / s
     if r_c is not None:
@@ -121,8 +141,9 @@ def _ipm(Q, c, A, b, G, l, iterations, kappa):
 
     # Start from the equality-constrained minimiser; slacks are pushed to >= 1
     # so that the first iterate is well inside the cone.
-    f0 = _factor(Q, A, G, jnp.zeros(p, dtype))
-    z0, y0 = _solve_reduced(f0, -c, b)
+    basis = _basis(Q, A, G)
+    w0 = jnp.zeros(p, dtype)
+    z0, y0 = _solve_reduced(Q, G, _factor(basis, w0), -c, b)
     s0 = jnp.maximum(l - G @ z0, 1.0)
     nu0 = jnp.ones(p, dtype)
 
@@ -131,13 +152,13 @@ def _ipm(Q, c, A, b, G, l, iterations, kappa):
         r_d = Q @ z + c + A.T @ y + G.T @ nu
         r_p = A @ z - b
         r_i = G @ z + s - l
-        f = _factor(Q, A, G, nu / s)
+        f = _factor(basis, nu / s)
         sn = s * nu
         mu = _mean(sn)
 
         # Predictor: Newton step toward s∘nu = kappa (not 0), so the relaxed
         # central point is a fixed point of the whole iteration.
-        _, _, ds_a, dnu_a = _newton(f, G, s, nu, r_d, r_p, r_i, sn - kappa)
+        _, _, ds_a, dnu_a = _newton(Q, G, f, s, nu, r_d, r_p, r_i, sn - kappa)
         a_aff = jnp.minimum(1.0, jnp.minimum(_max_step(s, ds_a), _max_step(nu, dnu_a)))
         mu_aff = _mean((s + a_aff * ds_a) * (nu + a_aff * dnu_a))
         excess = mu - kappa
@@ -146,7 +167,7 @@ def _ipm(Q, c, A, b, G, l, iterations, kappa):
         target = kappa + sigma * jnp.maximum(excess, 0.0)
 
         # Corrector: centring plus Mehrotra's second-order term, same factors.
-        dz, dy, ds, dnu = _newton(f, G, s, nu, r_d, r_p, r_i, sn + ds_a * dnu_a - target)
+        dz, dy, ds, dnu = _newton(Q, G, f, s, nu, r_d, r_p, r_i, sn + ds_a * dnu_a - target)
         alpha = jnp.minimum(
             1.0, _STEP_TO_BOUNDARY * jnp.minimum(_max_step(s, ds), _max_step(nu, dnu))
         )
@@ -176,11 +197,11 @@ def _solve_jvp(iterations, kappa, primals, tangents):
 
     # Implicit function theorem: the linearised relaxed KKT system has the same
     # matrix as a Newton step at the solution (with nu∘ds + s∘dnu = 0).
-    f = _factor(Q, A, G, nu / s)
+    f = _factor(_basis(Q, A, G), nu / s)
     r_d = dQ @ z + dc + dA.T @ y + dG.T @ nu
     r_p = dA @ z - db
     r_i = dG @ z - dl
-    dz, dy, ds, dnu = _newton(f, G, s, nu, r_d, r_p, r_i)
+    dz, dy, ds, dnu = _newton(Q, G, f, s, nu, r_d, r_p, r_i)
     zero = jnp.zeros_like(sol.primal_residual)  # diagnostics carry no derivative
     return sol, QPSolution(dz, dy, dnu, ds, zero, zero, zero, zero)
 

@@ -29,7 +29,7 @@ class Parameter:
     doc: str = ""
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)  # robots are registry singletons: hashed by identity (jit caches key on them)
 class Robot:
     name: str
     description: str

@@ -114,11 +114,14 @@ def loop_bias(topo: Topology, geom: Geometry, q, u):
     return jnp.stack(out) if out else jnp.zeros((0,))
 
 
-def baumgarte_rhs(topo: Topology, geom: Geometry, q, u, alpha=BAUMGARTE_ALPHA, beta=BAUMGARTE_BETA):
-    """w of the stabilised acceleration form J u̇ = −J̇u − 2α J u − β² f (eq. 4 with Baumgarte)."""
+def baumgarte_rhs(topo: Topology, geom: Geometry, q, u, alpha=BAUMGARTE_ALPHA, beta=BAUMGARTE_BETA, jdu_weight=1.0):
+    """w of the stabilised acceleration form J u̇ = −c·J̇u − 2α J u − β² f (eq. 4 with Baumgarte).
+
+    c = 1 is Baumgarte's continuous-time form; see `WBCConfig` for the discrete-time choice.
+    """
     J = loop_jacobian(topo, geom, q)
     f = closure(topo, geom, q).reshape(-1)
-    return -loop_bias(topo, geom, q, u) - 2.0 * alpha * (J @ u) - beta**2 * f
+    return -jdu_weight * loop_bias(topo, geom, q, u) - 2.0 * alpha * (J @ u) - beta**2 * f
 
 
 def condition_numbers(topo: Topology, geom: Geometry, q):

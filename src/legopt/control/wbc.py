@@ -1,0 +1,163 @@
+"""QP whole-body controller (paper §III-C, eq. 5–7).
+
+Decision variables z = [u̇, τ, λ_feet, λ_loops] (n_u + n_τ + 3·4 + 2·n_loops).
+
+Equalities A z = b (eq. 6):
+  * dynamics        M u̇ − Sᵀτ − J_feetᵀλ_feet − J_CKCᵀλ_loops = −h
+  * stance feet     J_i u̇ = −J̇_i u − K_d J_i u − K_p (r_i − r_i^td)   (eq. 2, stabilised)
+  * swing feet      λ_i = 0
+  * closed chains   J_CKC u̇ = −J̇_CKC u − 2α J_CKC u − β² f_CKC  (eq. 4, Baumgarte)
+Inequalities G z ≤ l:
+  * |τ| ≤ τ̄ = 60 N m (eq. 7)
+  * friction pyramid on stance feet (Bellicoso et al. 2016, eq. 29): |λx|, |λy| ≤ μ λz, λz ≥ 0;
+    a swing foot's rows become 0 ≤ 1 so the interior point keeps a strict interior.
+Objective ½ zᵀQz + cᵀz: weighted least squares of base 6-D tracking (PD on the planner's
+reference), swing-foot tracking, torque minimisation, plus a small regularisation of u̇
+and λ that makes Q positive definite. The contact-foot position tracking acts through the
+stance rows' stabilisation term (K_p, K_d), where it is enforced exactly.
+
+Contact flags blend rows (c·row_stance + (1−c)·row_swing), so the QP keeps static shapes.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import NamedTuple
+
+import jax.numpy as jnp
+
+from ..designs.quadruped import TORQUE_LIMIT
+from ..model import loops
+from ..model.dynamics import Dynamics
+from ..model.tree import Geometry, Topology
+from .planner import Targets
+from .qp import QPSolution, solve_qp
+
+
+@dataclass(frozen=True)
+class WBCConfig:
+    """Every gain and weight of the controller (SI units; gains in 1/s² and 1/s).
+
+    PD gains are chosen critically damped (K_d = 2√K_p) and well inside the stability
+    region of semi-implicit Euler at h = 8.3 ms (h·K_d ≪ 2).
+    """
+
+    # Horizontal position is held softly: over a diagonal pair of point feet no moment about
+    # the support line exists, so lateral balance comes from foot placement (Raibert), and a
+    # stiff x–y position task only saturates the hips. Height is held stiffly.
+    base_kp_lin: tuple = (25.0, 25.0, 400.0)  # x, y, z position
+    base_kd_lin: tuple = (10.0, 10.0, 40.0)
+    base_kp_ang: tuple = (400.0, 400.0, 100.0)  # roll, pitch, yaw
+    base_kd_ang: tuple = (40.0, 40.0, 20.0)
+    swing_kp: float = 900.0
+    swing_kd: float = 60.0
+    # Contact-foot position tracking, enforced in the stance rows: stiff enough to stop a
+    # foot that lands with some speed within ~1 mm (h·K_d = 0.66 < 2 keeps Euler stable).
+    stance_kp: float = 1600.0
+    stance_kd: float = 80.0
+    w_base_lin: float = 1.0
+    w_base_ang: float = 1.0
+    w_swing: float = 1.0
+    w_torque: float = 1e-4  # torque minimisation, relative to tracking in (m/s²)²
+    reg_udot: float = 1e-6
+    reg_force: float = 1e-7
+    # Closed chains, J u̇ = −c J̇u − 2α J u − β² f, with gains tied to the step h = 8.3 ms:
+    # semi-implicit Euler moves q with u_{k+1}, the velocity of the step's midpoint, so
+    # c = ½, 2α = 1/h, β² = 1/h² make f(q_{k+1}) = O(h³) (continuous-time Baumgarte,
+    # c = 1, lets the chains open by ~1 mm at a power trot).
+    loop_alpha: float = 0.5 / 0.0083  # 1/s
+    loop_beta: float = 1.0 / 0.0083  # 1/s
+    loop_jdu: float = 0.5
+    mu: float = 0.7
+    tau_max: float = TORQUE_LIMIT
+    qp_iterations: int = 25
+    qp_kappa: float = 1e-6
+
+
+class QPProblem(NamedTuple):
+    Q: jnp.ndarray
+    c: jnp.ndarray
+    A: jnp.ndarray
+    b: jnp.ndarray
+    G: jnp.ndarray
+    l: jnp.ndarray
+
+
+class WBCOutput(NamedTuple):
+    udot: jnp.ndarray
+    tau: jnp.ndarray
+    lam_feet: jnp.ndarray  # (4, 3) world-frame ground reaction forces on the feet
+    lam_loops: jnp.ndarray
+    sol: QPSolution
+
+
+def _orientation_error(R):
+    """Rotation error toward the level, +x-facing reference, world frame (vee of the skew part)."""
+    E = R.T - R  # R_ref Rᵀ − R R_refᵀ with R_ref = I
+    return 0.5 * jnp.array([E[2, 1], E[0, 2], E[1, 0]])
+
+
+def assemble(topo: Topology, geom: Geometry, cfg: WBCConfig, q, u, D: Dynamics, base_R, tg: Targets) -> QPProblem:
+    nv, nt, nl = topo.nv, topo.nu_act, 2 * len(topo.loops)
+    n = nv + nt + 12 + nl
+    iu, it, iff, il = slice(0, nv), slice(nv, nv + nt), slice(nv + nt, nv + nt + 12), slice(nv + nt + 12, n)
+    S = topo.selection()
+    c_flag = tg.contact  # (4,)
+    J_ckc = loops.loop_jacobian(topo, geom, q)
+    J_feet = D.J_feet.reshape(12, nv)
+
+    # --- objective: Σ w ‖A_t z − b_t‖² + torque and regularisation terms
+    Q = jnp.zeros((n, n))
+    cvec = jnp.zeros(n)
+
+    def add_task(Q, cvec, rows, target, w, cols):
+        At = jnp.zeros((rows.shape[0], n)).at[:, cols].set(rows)
+        return Q + w * At.T @ At, cvec - w * At.T @ target
+
+    bt = tg.base
+    a_lin = bt.acc + jnp.asarray(cfg.base_kp_lin) * (bt.pos - q[:3]) + jnp.asarray(cfg.base_kd_lin) * (bt.vel - u[:3])
+    omega_w = base_R @ u[3:6]
+    a_ang_w = jnp.asarray(cfg.base_kp_ang) * _orientation_error(base_R) + jnp.asarray(cfg.base_kd_ang) * (bt.omega - omega_w) + bt.domega
+    Q, cvec = add_task(Q, cvec, jnp.eye(3), a_lin, cfg.w_base_lin, slice(0, 3))
+    # u̇[3:6] is the body-frame angular acceleration: R u̇ = ω̇_world
+    Q, cvec = add_task(Q, cvec, base_R, a_ang_w, cfg.w_base_ang, slice(3, 6))
+    swing = (1.0 - c_flag)[:, None]
+    a_feet = tg.feet_acc + cfg.swing_kp * (tg.feet_pos - D.feet_pos) + cfg.swing_kd * (tg.feet_vel - D.feet_vel)
+    Q, cvec = add_task(
+        Q, cvec, (swing[:, :, None] * D.J_feet).reshape(12, nv), (swing * (a_feet - D.Jdu_feet)).reshape(12), cfg.w_swing, iu
+    )
+    reg = jnp.concatenate([jnp.full(nv, cfg.reg_udot), jnp.full(nt, cfg.w_torque), jnp.full(12 + nl, cfg.reg_force)])
+    Q = Q + jnp.diag(reg)
+
+    # --- equalities
+    dyn_rows = jnp.concatenate([D.M, -S.T, -J_feet.T, -J_ckc.T], axis=1)
+    stance = jnp.repeat(c_flag, 3)[:, None]
+    contact_rows = stance * jnp.concatenate([J_feet, jnp.zeros((12, n - nv))], axis=1) + (1.0 - stance) * jnp.zeros(
+        (12, n)
+    ).at[:, iff].set(jnp.eye(12))
+    w_feet = -D.Jdu_feet - cfg.stance_kd * D.feet_vel - cfg.stance_kp * (D.feet_pos - tg.feet_pos)
+    contact_rhs = jnp.repeat(c_flag, 3) * w_feet.reshape(12)
+    loop_rows = jnp.concatenate([J_ckc, jnp.zeros((nl, n - nv))], axis=1)
+    A = jnp.concatenate([dyn_rows, contact_rows, loop_rows])
+    b = jnp.concatenate([-D.h, contact_rhs, loops.baumgarte_rhs(topo, geom, q, u, cfg.loop_alpha, cfg.loop_beta, cfg.loop_jdu)])
+
+    # --- inequalities
+    G_tau = jnp.zeros((2 * nt, n)).at[:nt, it].set(jnp.eye(nt)).at[nt:, it].set(-jnp.eye(nt))
+    l_tau = jnp.full(2 * nt, cfg.tau_max)
+    mu = cfg.mu
+    pyramid = jnp.array([[1.0, 0.0, -mu], [-1.0, 0.0, -mu], [0.0, 1.0, -mu], [0.0, -1.0, -mu], [0.0, 0.0, -1.0]])
+    G_fr = jnp.zeros((20, n))
+    for i in range(4):
+        G_fr = G_fr.at[5 * i : 5 * i + 5, nv + nt + 3 * i : nv + nt + 3 * i + 3].set(c_flag[i] * pyramid)
+    l_fr = jnp.repeat(1.0 - c_flag, 5)
+    G = jnp.concatenate([G_tau, G_fr])
+    l = jnp.concatenate([l_tau, l_fr])
+    return QPProblem(Q, cvec, A, b, G, l)
+
+
+def control(topo: Topology, geom: Geometry, cfg: WBCConfig, q, u, D: Dynamics, base_R, tg: Targets) -> WBCOutput:
+    qp = assemble(topo, geom, cfg, q, u, D, base_R, tg)
+    sol = solve_qp(*qp, iterations=cfg.qp_iterations, kappa=cfg.qp_kappa)
+    nv, nt = topo.nv, topo.nu_act
+    z = sol.z
+    return WBCOutput(z[:nv], z[nv : nv + nt], z[nv + nt : nv + nt + 12].reshape(4, 3), z[nv + nt + 12 :], sol)

@@ -1,0 +1,63 @@
+"""Performance measures of a rollout (paper §V-B, eq. 14–16), as time means (DESIGN.md).
+
+With π_k = u_k ∘ Sᵀτ_k the power tuple (only actuated joints contribute), over k = 1…N−1:
+
+    SMAV = (1/N) Σ ‖τ_k‖²                    [N² m²]   minimised
+    PQ   = (1/N) Σ (1ᵀπ_k)² − ‖π_k‖²          [W²]      maximised (its loss is −PQ)
+    PZR  = (1/N) Σ 1ᵀ⌊π_k⌋⁺                   [W]       minimised
+
+The paper prints a factor h/N, but its Table II values and units are time averages.
+"""
+
+from __future__ import annotations
+
+import jax.numpy as jnp
+
+METRICS = ("smav", "pq", "pzr")
+
+
+def power(u, tau, actuated_dofs):
+    """π = u ∘ Sᵀτ restricted to the actuated joints, (N, nτ)."""
+    return u[..., jnp.array(actuated_dofs)] * tau
+
+
+def smav(tau):
+    N = tau.shape[0]
+    return jnp.sum(tau[1:] ** 2) / N
+
+
+def pq(u, tau, actuated_dofs):
+    pi = power(u, tau, actuated_dofs)[1:]
+    N = tau.shape[0]
+    return jnp.sum(jnp.sum(pi, axis=-1) ** 2 - jnp.sum(pi**2, axis=-1)) / N
+
+
+def pzr(u, tau, actuated_dofs):
+    pi = power(u, tau, actuated_dofs)[1:]
+    N = tau.shape[0]
+    return jnp.sum(jnp.maximum(pi, 0.0)) / N
+
+
+def all_metrics(u, tau, actuated_dofs) -> dict:
+    return {"smav": smav(tau), "pq": pq(u, tau, actuated_dofs), "pzr": pzr(u, tau, actuated_dofs)}
+
+
+def loss(name: str, u, tau, actuated_dofs):
+    """The quantity to minimise for metric `name` (PQ is maximised)."""
+    if name == "smav":
+        return smav(tau)
+    if name == "pq":
+        return -pq(u, tau, actuated_dofs)
+    if name == "pzr":
+        return pzr(u, tau, actuated_dofs)
+    raise ValueError(f"unknown metric {name!r}; valid: {', '.join(METRICS)}")
+
+
+def cost_of_transport(u, tau, actuated_dofs, mass, distance, h, gravity=9.81):
+    """Positive mechanical work per weight and distance travelled (nan when standing still)."""
+    work = jnp.sum(jnp.maximum(power(u, tau, actuated_dofs), 0.0)) * h
+    return jnp.where(jnp.abs(distance) > 1e-3, work / (mass * gravity * jnp.abs(distance)), jnp.nan)
+
+
+def peak_torque(tau):
+    return jnp.max(jnp.abs(tau))
