@@ -19,8 +19,8 @@ setup: $(STAMP)
 
 demo: $(STAMP)
 	mkdir -p out
-	$(BIN)/legopt info --robot dog-v3
 	$(BIN)/legopt export --robot dog-v3 --out out/dog-v3.xml
+	$(BIN)/legopt evaluate --robot dog-v3
 
 test: $(STAMP)
 	$(BIN)/python -m pytest -q

@@ -84,6 +84,75 @@ def cmd_export(args) -> dict:
     return {"robot": design.robot.name, "out": str(out), "bytes": len(xml), "params": design.params}
 
 
+def _task_names(args):
+    from .control.planner import TASKS
+    from .errors import DesignError
+
+    if args.task not in TASKS:
+        raise DesignError(f"unknown task {args.task!r}; valid tasks: {', '.join(TASKS)}")
+    return args.task
+
+
+def cmd_simulate(args) -> dict:
+    import jax
+
+    from .sim.evaluate import evaluate
+
+    design = _design(args)
+    task = _task_names(args)
+    res = evaluate(design.robot, design.p, steps=args.steps, tasks=(task,))
+    traj = jax.tree_util.tree_map(lambda a: np.asarray(a[0]), res.pop("trajectories"))
+    out = {"robot": design.robot.name, "task": task, "steps": args.steps, "params": design.params, **res["tasks"][task]}
+    if args.save:
+        path = Path(args.save)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        np.savez(path, t=traj.t, q=traj.q, u=traj.u, tau=traj.tau, lam=traj.lam, contact=traj.contact)
+        from .report.plots import plot_trajectory
+
+        topo = design.robot.topology
+        png = path.with_suffix(".png")
+        plot_trajectory(traj, [topo.joint_names[d - 6] for d in topo.actuated_dofs], f"{design.robot.name} — {task}", png)
+        out["saved"] = {"npz": str(path), "png": str(png)}
+    return out
+
+
+def cmd_evaluate(args) -> dict:
+    from .sim.evaluate import evaluate
+
+    design = _design(args)
+    res = evaluate(design.robot, design.p, steps=args.steps)
+    res.pop("trajectories")
+    return res
+
+
+def _print_tracking(name, d):
+    m, tr = d["metrics"], d["tracking"]
+    speed = f"{tr['stride_speed_error_max_m_s']:.3f}" if "stride_speed_error_max_m_s" in tr else "   - "
+    print(f"  {name:14s} {m['smav']:9.1f} {m['pq']:9.1f} {m['pzr']:7.2f} {m['peak_torque_Nm']:6.1f} "
+          f"{tr['height_error_max_m'] * 1e3:7.2f} {tr['roll_pitch_max_deg']:6.2f} {speed:>6s} "
+          f"{tr['stance_drift_max_m'] * 1e3:6.2f} {tr['loop_residual_max_m']:8.1e} {'ok' if tr['finite'] else 'NaN'}")
+
+
+_HEADER = ("  task              SMAV[N²m²]  PQ[W²]  PZR[W] τmax   dz[mm] rp[°]  dv[m/s] drift[mm] loop[m]")
+
+
+def print_simulate(d):
+    print(f"{d['robot']} — {d['task']}, {d['steps']} steps")
+    print(_HEADER)
+    _print_tracking(d["task"], d)
+    if "saved" in d:
+        print(f"  saved {d['saved']['npz']} and {d['saved']['png']}")
+
+
+def print_evaluate(d):
+    print(f"{d['robot']}: {d['steps']} steps per task")
+    print(_HEADER)
+    for name, t in d["tasks"].items():
+        _print_tracking(name, t)
+    w = d["weighted"]
+    print(f"  weighted (Table I): SMAV {w['smav']:.1f} N²m², PQ {w['pq']:.1f} W², PZR {w['pzr']:.2f} W")
+
+
 def _add_design_args(p):
     from .designs import DEFAULT_ROBOT
 
@@ -102,6 +171,16 @@ def build_parser() -> argparse.ArgumentParser:
     _add_design_args(p)
     p.add_argument("--out", required=True, help="output .xml file")
     p.set_defaults(run=cmd_export, show=lambda d: print(f"wrote {d['out']} ({d['bytes']} bytes)"))
+    p = sub.add_parser("simulate", help="run one task under the whole-body controller")
+    _add_design_args(p)
+    p.add_argument("--task", default="nominal-trot", help="stand, crouched-trot, nominal-trot, power-trot")
+    p.add_argument("--steps", type=int, default=508, help="time steps of 8.3 ms (default 508)")
+    p.add_argument("--save", default=None, help="write the trajectory (npz: t, q, u, tau, lam, contact) and a PNG beside it")
+    p.set_defaults(run=cmd_simulate, show=print_simulate)
+    p = sub.add_parser("evaluate", help="metrics and tracking figures on all four tasks of Table I")
+    _add_design_args(p)
+    p.add_argument("--steps", type=int, default=508, help="time steps of 8.3 ms per task (default 508)")
+    p.set_defaults(run=cmd_evaluate, show=print_evaluate)
     return parser
 
 

@@ -68,7 +68,7 @@ def stance_drift(traj: Trajectory):
 def tracking(traj: Trajectory, task: str, gait: pl.GaitConfig, mu: float, h: float = H) -> dict:
     q, u, tau, lam = (np.asarray(a) for a in (traj.q, traj.u, traj.tau, traj.lam))
     finite = bool(np.isfinite(q).all() and np.isfinite(tau).all())
-    k0 = int(round(SETTLE_CHECK / h))
+    k0 = min(int(round(SETTLE_CHECK / h)), len(q) - 1)  # short runs: at least the last step
     rpy = np.degrees(np.asarray(jax.vmap(lambda qq: sp.rot_to_rpy(sp.quat_to_rot(qq[3:7])))(traj.q)))
     c = np.asarray(traj.contact)[..., None] > 0.5
     fric = np.maximum(np.abs(lam[..., :2]) - mu * lam[..., 2:3], 0.0).max(axis=-1)

@@ -1,0 +1,127 @@
+"""The whole-body controller keeps both robots on their feet and on their references.
+
+CI runs ~100-step rollouts with a short settling phase, so that swing phases (and the
+closed chains of Dog V3 under load) are exercised; the full 508-step horizon of every
+Table II design and task is the `slow` tier.
+"""
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+import pytest
+import qpsolvers
+
+from legopt.control import planner as pl
+from legopt.control.qp import solve_qp
+from legopt.control.wbc import WBCConfig, assemble
+from legopt.designs import get_robot
+from legopt.errors import DesignError, InfeasibleDesignError
+from legopt.model import dynamics as dyn
+from legopt.model import spatial as sp
+from legopt.sim.evaluate import TASKS, evaluate
+from legopt.sim.initial_state import initial_state
+
+SHORT_GAIT = pl.GaitConfig(settle_time=0.1, ramp_time=0.4)
+WBC = WBCConfig()
+
+
+def check_tracking(res, speeds=True):
+    for task, d in res["tasks"].items():
+        tr = d["tracking"]
+        assert tr["finite"], task
+        assert tr["height_error_max_m"] <= 0.02, task
+        assert tr["roll_pitch_max_deg"] <= 5.0, task
+        assert tr["stance_drift_max_m"] <= 0.005, task
+        assert tr["loop_residual_max_m"] <= 1e-4, task
+        assert tr["torque_max_Nm"] <= 60.0 + 1e-6, task
+        assert tr["friction_violation_N"] <= 1e-3, task
+        assert tr["swing_force_max_N"] <= 1e-6, task
+        if speeds and "stride_speed_error_max_m_s" in tr:
+            assert tr["stride_speed_error_max_m_s"] <= tr["stride_speed_tolerance_m_s"], task
+
+
+@pytest.mark.parametrize("name,preset", [("dog-v2", None), ("dog-v3", "V3-PQ")])
+def test_short_rollouts_all_tasks(name, preset):
+    robot = get_robot(name)
+    p = robot.vector(robot.presets[preset]) if preset else robot.defaults()
+    res = evaluate(robot, p, steps=100, gait=SHORT_GAIT)
+    check_tracking(res, speeds=False)
+    trot = res["tasks"]["nominal-trot"]
+    contact = np.asarray(res["trajectories"].contact[TASKS.index("nominal-trot")])
+    assert (contact == 0).any(), "the short rollout must contain swing phases"
+    assert trot["metrics"]["smav"] > 0 and np.isfinite(trot["metrics"]["pq"])
+
+
+def controller_qps(robot, p, n=4, seed=0):
+    """QPs of the controller at perturbed stance states with stance and swing feet."""
+    rng = np.random.default_rng(seed)
+    topo, geom = robot.topology, robot.build(p)
+    q0, _ = initial_state(robot, jnp.asarray(p), jnp.asarray(robot.initial_guess(p)))
+    spec = pl.task("nominal-trot")
+    out = []
+    for k in range(n):
+        q = np.asarray(q0).copy()
+        q[7:] += 0.03 * rng.normal(size=topo.nj)
+        u = 0.3 * rng.normal(size=topo.nv)
+        D = dyn.dynamics(topo, geom, jnp.asarray(q), jnp.asarray(u))
+        base = pl.base_reference(0.9, spec, pl.GaitConfig(), jnp.asarray(q0[:3]))
+        contact = jnp.array([1.0, 0.0, 0.0, 1.0]) if k % 2 else jnp.array([0.0, 1.0, 1.0, 0.0])
+        tg = pl.Targets(base, D.feet_pos + 0.01 * rng.normal(size=(4, 3)), jnp.zeros((4, 3)), jnp.zeros((4, 3)), contact)
+        R = sp.quat_to_rot(jnp.asarray(q[3:7]))
+        out.append(assemble(topo, geom, WBC, jnp.asarray(q), jnp.asarray(u), D, R, tg))
+    return out
+
+
+@pytest.mark.parametrize("name,preset", [("dog-v2", None), ("dog-v3", "V3-SMAV")])
+def test_controller_qp_matches_independent_solver(name, preset):
+    robot = get_robot(name)
+    p = robot.vector(robot.presets[preset]) if preset else robot.defaults()
+    for qp in controller_qps(robot, p):
+        Q, c, A, b, G, l = (np.asarray(a) for a in qp)
+        ref = qpsolvers.solve_qp(Q, c, G, l, A, b, solver="clarabel", tol_gap_abs=1e-12, tol_gap_rel=1e-12,
+                                 tol_feas=1e-12)
+        assert ref is not None
+        sol = solve_qp(*qp, iterations=40, kappa=1e-11)
+        scale = max(1.0, np.abs(ref).max())
+        assert np.abs(np.asarray(sol.z) - ref).max() <= 1e-6 * scale
+        # the controller's own relaxed barrier (kappa) stays close to the exact optimum
+        sol_ctrl = solve_qp(*qp, iterations=WBC.qp_iterations, kappa=WBC.qp_kappa)
+        assert float(sol_ctrl.primal_residual) <= 1e-8
+        assert np.abs(np.asarray(sol_ctrl.z) - ref).max() <= 1e-2 * scale
+
+
+def test_unknown_task_lists_valid_names():
+    from legopt.cli import main
+
+    with pytest.raises(ValueError, match="stand, crouched-trot, nominal-trot, power-trot"):
+        pl.task("gallop")
+    assert main(["simulate", "--robot", "dog-v2", "--task", "gallop"]) == 2
+
+
+def test_infeasible_design_refused_before_simulation():
+    robot = get_robot("dog-v3")
+    with pytest.raises(InfeasibleDesignError, match="upper_five_bar"):
+        evaluate(robot, robot.vector({"a1": 0.02, "a5": 0.05}), steps=10)
+    with pytest.raises(DesignError):
+        evaluate(robot, np.full(10, 9.0), steps=10)
+
+
+def test_simulate_cli_writes_mujoco_convention_npz(tmp_path, capsys):
+    from legopt.cli import main
+
+    out = tmp_path / "traj.npz"
+    assert main(["simulate", "--robot", "dog-v3", "--task", "stand", "--steps", "20", "--save", str(out)]) == 0
+    d = np.load(out)
+    assert set(d.files) == {"t", "q", "u", "tau", "lam", "contact"}
+    assert d["q"].shape == (20, 27) and d["u"].shape == (20, 26) and d["tau"].shape == (20, 12)
+    assert np.allclose(np.linalg.norm(d["q"][:, 3:7], axis=1), 1.0)  # qpos quaternion (w, x, y, z)
+    assert (tmp_path / "traj.png").stat().st_size > 10_000
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name,preset", [("dog-v2", None), ("dog-v3", "V3-SMAV+"), ("dog-v3", "V3-SMAV"),
+                                         ("dog-v3", "V3-PQ"), ("dog-v3", "V3-PZR+")])
+def test_full_horizon_all_tasks(name, preset):
+    robot = get_robot(name)
+    p = robot.vector(robot.presets[preset]) if preset else robot.defaults()
+    check_tracking(evaluate(robot, p))
