@@ -4,10 +4,10 @@ VENV    ?= .venv
 BIN     := $(VENV)/bin
 STAMP   := $(VENV)/.installed
 export JAX_ENABLE_X64 := 1
-# Persistent JAX compilation cache: rollouts compile once per machine, not once per process.
-export JAX_COMPILATION_CACHE_DIR ?= $(CURDIR)/.cache/jax
+# Persistent JAX compilation cache, shared by every checkout: rollouts compile once per machine.
+export JAX_COMPILATION_CACHE_DIR ?= $(HOME)/.cache/legopt/jax
 
-.PHONY: demo test setup clean
+.PHONY: demo test test-slow setup clean
 
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -23,7 +23,11 @@ demo: $(STAMP)
 	$(BIN)/legopt evaluate --robot dog-v3
 
 test: $(STAMP)
-	$(BIN)/python -m pytest -q
+	$(BIN)/python -m pytest -q -m "not slow"
+
+# Full 508-step horizons of every Table II design (minutes); CI runs their reduced form.
+test-slow: $(STAMP)
+	$(BIN)/python -m pytest -q -m slow
 
 clean:
 	rm -rf $(VENV) .cache out

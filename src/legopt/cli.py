@@ -153,6 +153,37 @@ def print_evaluate(d):
     print(f"  weighted (Table I): SMAV {w['smav']:.1f} N²m², PQ {w['pq']:.1f} W², PZR {w['pzr']:.2f} W")
 
 
+def cmd_gradient(args) -> dict:
+    import time
+
+    from .optimize.objective import ObjectiveSpec, make_objective
+
+    design = _design(args)
+    fixed = tuple(x for x in (args.fix or "").split(",") if x)
+    spec = ObjectiveSpec(metric=args.metric, steps=args.steps)
+    obj = make_objective(design.robot, spec, design.p, fixed)
+    x = design.p[[design.robot.names.index(n) for n in obj.free]]
+    t0 = time.perf_counter()
+    value, aux, grad = obj.value_and_grad(x, args.mode)
+    first = time.perf_counter() - t0
+    out = {"robot": design.robot.name, "metric": args.metric, "mode": args.mode, "steps": args.steps,
+           "value": value, "parts": aux, "gradient": dict(zip(obj.free, map(float, grad))),
+           "fixed": sorted(fixed), "wall_time_s": first}
+    if args.mode != "fd":  # a second call shows the cost without compilation
+        t0 = time.perf_counter()
+        obj.value_and_grad(x, args.mode)
+        out["wall_time_compiled_s"] = time.perf_counter() - t0
+    return out
+
+
+def print_gradient(d):
+    print(f"{d['robot']}: L_{d['metric']} = {d['value']:.6g} ({d['steps']} steps, mode {d['mode']})")
+    for name, g in d["gradient"].items():
+        print(f"  dL/d{name:4s} = {g: .6e}")
+    extra = f", {d['wall_time_compiled_s']:.2f} s compiled" if "wall_time_compiled_s" in d else ""
+    print(f"  wall time {d['wall_time_s']:.2f} s{extra}")
+
+
 def _add_design_args(p):
     from .designs import DEFAULT_ROBOT
 
@@ -181,6 +212,13 @@ def build_parser() -> argparse.ArgumentParser:
     _add_design_args(p)
     p.add_argument("--steps", type=int, default=508, help="time steps of 8.3 ms per task (default 508)")
     p.set_defaults(run=cmd_evaluate, show=print_evaluate)
+    p = sub.add_parser("gradient", help="the design objective and its exact gradient")
+    _add_design_args(p)
+    p.add_argument("--metric", default="smav", choices=["smav", "pq", "pzr"])
+    p.add_argument("--mode", default="reverse", choices=["forward", "reverse", "fd"])
+    p.add_argument("--steps", type=int, default=508)
+    p.add_argument("--fix", default=None, help="comma-separated parameters held fixed, e.g. a2,xi")
+    p.set_defaults(run=cmd_gradient, show=print_gradient)
     return parser
 
 

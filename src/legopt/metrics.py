@@ -61,3 +61,25 @@ def cost_of_transport(u, tau, actuated_dofs, mass, distance, h, gravity=9.81):
 
 def peak_torque(tau):
     return jnp.max(jnp.abs(tau))
+
+
+def relaxed_log_barrier(h, mu, delta):
+    """Relaxed log-barrier of h ≥ 0 (Grandia et al. 2019, eq. 9): −μ ln h, quadratic below δ."""
+    safe = jnp.maximum(h, delta)
+    quad = mu * (0.5 * ((h - 2.0 * delta) / delta) ** 2 - 0.5 - jnp.log(delta))
+    return jnp.where(h > delta, -mu * jnp.log(safe), quad)
+
+
+def condition_barrier(cond, threshold, cond_max, mu, delta):
+    """Penalty on closed-chain condition numbers above `threshold`, growing as they near `cond_max`.
+
+    The relaxed log-barrier of h = cond_max − κ minus its tangent at the threshold: zero with
+    zero slope for κ ≤ threshold, convex and C¹ above, finite (quadratic) past cond_max − δ, so
+    a line search that strays there is pushed back rather than broken. Mean over steps and loops.
+    """
+    if cond.size == 0:
+        return jnp.zeros(())
+    h = cond_max - cond
+    h0 = cond_max - threshold
+    b = relaxed_log_barrier(h, mu, delta) - relaxed_log_barrier(jnp.asarray(h0), mu, delta) + mu / h0 * (h - h0)
+    return jnp.mean(jnp.where(cond > threshold, b, 0.0))

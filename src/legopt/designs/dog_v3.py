@@ -71,8 +71,19 @@ _TABLE = {
     "V3-PQ": (70, 50, 200, 70, 200, 3.8, 60, 160, 60, 160),
     "V3-PZR+": (70, 0, 200, 70, 200, 0.0, 60, 160, 60, 160),
 }
+# Optimized designs the paper reports in Table II (for comparison and as well-conditioned test designs:
+# their loops stay far from singular, κ(J_CKC) < 10, where the initial designs' pantographs pass near flat).
+_PAPER_OPTIMA = {
+    "paper:V3-SMAV+": (51, 0, 203, 66, 197, 0.0, 42, 160, 63, 160),
+    "paper:V3-SMAV": (63, 43, 195, 91, 207, 5.9, 40, 162, 88, 157),
+    "paper:V3-PQ+": (53, 0, 204, 64, 198, 0.0, 34, 160, 75, 163),
+    "paper:V3-PQ": (53, 34, 203, 85, 198, 3.8, 41, 160, 91, 159),
+    "paper:V3-PZR+": (130, 0, 126, 188, 183, 0.0, 118, 205, 264, 205),
+    "paper:V3-PZR": (124, 57, 167, 116, 171, 5.9, 86, 149, 159, 169),
+}
 PRESETS = {
-    run: {n: (v if n == "xi" else v * MM) for n, v in zip(NAMES, vals)} for run, vals in _TABLE.items()
+    run: {n: (v if n == "xi" else v * MM) for n, v in zip(NAMES, vals)}
+    for run, vals in (_TABLE | _PAPER_OPTIMA).items()
 }
 
 MASSES = {"femur": 0.90, "tibia": 0.60, "foot": 0.40, "crank": 0.10, "upper_coupler": 0.20, "lower_coupler": 0.17}

@@ -135,3 +135,38 @@ def condition_numbers(topo: Topology, geom: Geometry, q):
         disc = jnp.sqrt(jnp.maximum(tr * tr - 4.0 * det, 0.0))
         out.append(jnp.sqrt((tr + disc) / jnp.maximum(tr - disc, 1e-300)))
     return jnp.stack(out) if out else jnp.zeros((0,))
+
+
+@lru_cache(maxsize=None)
+def passive_columns(topo: Topology) -> tuple[tuple[int, int], ...]:
+    """Per loop, the two hinge columns it must solve for: its unactuated joints not claimed by an earlier loop.
+
+    (Dog V3: the upper five-bar solves K and C, the lower four-bar P and E.)
+    """
+    claimed: set[int] = set()
+    out = []
+    for t, lp in zip(loop_terms(topo), topo.loops):
+        joints = [j for j in range(topo.nj) if t.theta_rows[:, j].any() and not topo.actuated[j + 1] and j not in claimed]
+        if len(joints) != 2:
+            raise ValueError(f"loop {lp.name}: expected 2 passive joints to solve for, found {len(joints)}")
+        claimed.update(joints)
+        out.append((6 + joints[0], 6 + joints[1]))
+    return tuple(out)
+
+
+def passive_condition_numbers(topo: Topology, geom: Geometry, q):
+    """Condition number of each loop's 2×2 Jacobian w.r.t. the passive joints it solves for.
+
+    It diverges where the actuated joints lose control of the chain: dead points (a crank
+    and coupler collinear) and flat parallelograms. The full J_CKC stays well conditioned at
+    a dead point (its actuated columns keep it full rank), so the barrier uses this one.
+    """
+    J = loop_jacobian(topo, geom, q)
+    out = []
+    for k, cols in enumerate(passive_columns(topo)):
+        Jk = J[2 * k : 2 * k + 2][:, jnp.array(cols)]
+        G = Jk @ Jk.T
+        tr, det = G[0, 0] + G[1, 1], G[0, 0] * G[1, 1] - G[0, 1] * G[1, 0]
+        disc = jnp.sqrt(jnp.maximum(tr * tr - 4.0 * det, 0.0))
+        out.append(jnp.sqrt((tr + disc) / jnp.maximum(tr - disc, 1e-300)))
+    return jnp.stack(out) if out else jnp.zeros((0,))

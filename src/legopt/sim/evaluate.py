@@ -79,6 +79,7 @@ def tracking(traj: Trajectory, task: str, gait: pl.GaitConfig, mu: float, h: flo
         "roll_pitch_max_deg": float(np.abs(rpy[:, :2]).max()),
         "stance_drift_max_m": stance_drift(traj),
         "loop_residual_max_m": float(np.asarray(traj.loop_residual).max()),
+        "loop_condition_max": float(np.asarray(traj.loop_cond).max(initial=0.0)),
         "torque_max_Nm": float(np.abs(tau).max()),
         "friction_violation_N": float(fric.max()),
         "swing_force_max_N": float(np.abs(np.where(c, 0.0, lam)).max()),

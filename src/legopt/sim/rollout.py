@@ -61,6 +61,7 @@ class Trajectory(NamedTuple):
     feet_pos: jnp.ndarray  # (N, 4, 3)
     feet_ref: jnp.ndarray  # (N, 4, 3)
     loop_residual: jnp.ndarray  # (N,) max |f_CKC|, m
+    loop_cond: jnp.ndarray  # (N, n_loops) condition number of each loop's passive-joint Jacobian
     qp_primal: jnp.ndarray  # (N,) QP primal residual
     qp_dual: jnp.ndarray  # (N,) QP dual residual
 
@@ -79,11 +80,14 @@ def project_loops(topo, geom, q):
 
 
 def simulate(robot: Robot, p, guess, task: TaskParams, steps: int = N, wbc: WBCConfig = WBCConfig(),
-             gait: pl.GaitConfig = pl.GaitConfig(), h: float = H) -> Trajectory:
+             gait: pl.GaitConfig = pl.GaitConfig(), h: float = H, x0=None) -> Trajectory:
+    """Roll out `task` from the stance state x0(p) (or from the given base-and-hinge q0 `x0`)."""
     topo = robot.topology
     spec = pl.TaskSpec("task", task.height, task.velocity, 0.0, task.trot)
     geom = robot.build(p)
     q0, u0 = initial_state(robot, p, guess)
+    if x0 is not None:
+        q0 = x0
     hip_bodies = jnp.array([topo.ancestors(topo.site_bodies[s])[-2] for s in topo.feet])
     hip_offset = joint_positions(geom)[hip_bodies]  # hips in the base frame
     feet0 = dyn.site_positions(topo, geom, q0)[jnp.array(topo.feet)]
@@ -103,6 +107,7 @@ def simulate(robot: Robot, p, guess, task: TaskParams, steps: int = N, wbc: WBCC
             t=t, q=q, u=u, tau=out.tau, lam=out.lam_feet, contact=tg.contact, udot=out.udot,
             base_ref=tg.base.pos, base_vel_ref=tg.base.vel, feet_pos=D.feet_pos, feet_ref=tg.feet_pos,
             loop_residual=jnp.max(jnp.abs(loops.closure(topo, geom, q)), initial=0.0),
+            loop_cond=loops.passive_condition_numbers(topo, geom, q),
             qp_primal=out.sol.primal_residual, qp_dual=out.sol.dual_residual,
         )
         return (q_next, u_next, ps), rec

@@ -1,0 +1,114 @@
+"""Exact design gradients through the closed-loop rollout (issue: direct sensitivity and adjoint).
+
+CI uses a reduced horizon (100 steps, trotting from 0.1 s so that swing phases and loaded
+closed chains are inside it) over all four tasks; every metric is checked at once through
+the Jacobian of the loss vector (L_smav, L_pq, L_pzr). The full horizon is the slow tier.
+
+FD conditioning: a component is judged well conditioned when central differences with
+steps h and 2h agree to 1e-5 relative to the gradient's scale (the FD error is then an
+order below the tolerance); those components must match AD to 1e-4 relative.
+
+Dog V3 is checked at the paper's optimized designs: the Table II initial designs drive the
+lower pantograph within ~1° of flat while trotting (passive-joint κ ≈ 2000), where the loss
+is so stiff that FD itself is meaningless (NaN for 1e-5 perturbations of b1…b4).
+"""
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+import pytest
+
+from legopt.control import planner as pl
+from legopt.designs import get_robot
+from legopt.optimize.objective import FD_STEP, ObjectiveSpec, design_losses, make_objective
+
+SHORT = ObjectiveSpec(steps=100, gait=pl.GaitConfig(settle_time=0.1, ramp_time=0.4))
+
+
+def setup(name, preset, spec=SHORT):
+    robot = get_robot(name)
+    p = robot.vector(robot.presets[preset]) if preset else robot.defaults()
+    guess = jnp.asarray(robot.initial_guess(p))
+    f = lambda x: design_losses(robot, spec, x, guess)[0]  # noqa: E731
+    return robot, p, f
+
+
+def central(f, p, step):
+    cols = []
+    for i in range(len(p)):
+        e = np.zeros_like(p)
+        e[i] = step
+        cols.append((np.asarray(f(jnp.asarray(p + e))) - np.asarray(f(jnp.asarray(p - e)))) / (2 * step))
+    return np.stack(cols, axis=-1)
+
+
+def check_against_fd(J_ad, f, p):
+    fd1, fd2 = central(f, p, FD_STEP), central(f, p, 2 * FD_STEP)
+    scale = np.abs(fd1).max(axis=1, keepdims=True)
+    well = np.abs(fd1 - fd2) <= 1e-5 * scale
+    assert well.mean() >= 0.8, f"FD badly conditioned for most components: {np.abs(fd1 - fd2) / scale}"
+    rel = np.abs(J_ad - fd1) / np.maximum(np.abs(fd1), 1e-3 * scale)
+    assert rel[well].max() <= 1e-4, f"AD vs FD relative error {rel.max(axis=0)}"
+    return rel, well
+
+
+@pytest.mark.parametrize("name,preset", [("dog-v2-femur", None), ("dog-v3", "paper:V3-SMAV")])
+def test_forward_equals_reverse_equals_fd(name, preset):
+    robot, p, f = setup(name, preset)
+    fj = jax.jit(f)
+    J_fwd = np.asarray(jax.jit(jax.jacfwd(f))(jnp.asarray(p)))
+    J_rev = np.asarray(jax.jit(jax.jacrev(f))(jnp.asarray(p)))
+    assert J_fwd.shape == (3, len(p))
+    assert np.abs(J_fwd - J_rev).max() <= 1e-8 * np.abs(J_fwd).max()
+    check_against_fd(J_fwd, fj, p)
+
+
+def test_plus_set_gradient_is_exact():
+    """At a "+" design (T and H coaxial, a2 = 0) the 8 free components match FD too.
+
+    CROUCHED TROT is left out: this design's hind leg fails on it in our simulator (see docs).
+    """
+    spec = ObjectiveSpec(steps=100, gait=SHORT.gait, tasks=("stand", "nominal-trot", "power-trot"))
+    robot, p, f = setup("dog-v3", "paper:V3-SMAV+", spec)
+    free = [i for i, n in enumerate(robot.names) if n not in ("a2", "xi")]
+    fj = jax.jit(f)
+    J = np.asarray(jax.jit(jax.jacfwd(f))(jnp.asarray(p)))
+    sub = lambda x: fj(jnp.asarray(p).at[np.array(free)].set(x))  # noqa: E731
+    check_against_fd(J[:, free], sub, p[free])
+
+
+def test_initial_state_sensitivity_matters():
+    """Cutting s0 = dx0/dp (eq. 9) makes the gradient wrong; with it, it matches FD."""
+    robot = get_robot("dog-v2-femur")
+    p = robot.defaults()
+    guess = jnp.asarray(robot.initial_guess(p))
+    f_s0 = lambda x: design_losses(robot, SHORT, x, guess)[0]  # noqa: E731
+    f_cut = lambda x: design_losses(robot, SHORT, x, guess, s0=False)[0]  # noqa: E731
+    fd = central(jax.jit(f_s0), p, FD_STEP)
+    g_s0 = np.asarray(jax.jit(jax.jacfwd(f_s0))(jnp.asarray(p)))
+    g_cut = np.asarray(jax.jit(jax.jacfwd(f_cut))(jnp.asarray(p)))
+    assert np.abs(g_s0 - fd).max() <= 1e-4 * np.abs(fd).max()
+    assert np.abs(g_cut - fd).max() >= 1e-2 * np.abs(fd).max()
+
+
+def test_objective_modes_and_fixed_parameters():
+    robot = get_robot("dog-v2-femur")
+    spec = ObjectiveSpec(metric="pzr", steps=30, tasks=("stand", "nominal-trot"))
+    obj = make_objective(robot, spec, robot.defaults())
+    v_r, aux, g_r = obj.value_and_grad(robot.defaults(), "reverse")
+    v_f, _, g_f = obj.value_and_grad(robot.defaults(), "forward")
+    v_d, _, g_d = obj.value_and_grad(robot.defaults(), "fd")
+    assert v_r == pytest.approx(v_f, rel=1e-12) == pytest.approx(v_d, rel=1e-12)
+    assert aux["pzr"] == pytest.approx(v_r)  # no loops → no barrier
+    assert np.allclose(g_r, g_f, rtol=1e-8) and np.allclose(g_r, g_d, rtol=1e-4)
+    with pytest.raises(ValueError, match="valid: forward, reverse, fd"):
+        obj.value_and_grad(robot.defaults(), "adjoint")
+
+
+@pytest.mark.slow
+def test_full_horizon_gradient():
+    robot, p, f = setup("dog-v3", "paper:V3-SMAV", ObjectiveSpec())
+    J = np.asarray(jax.jit(jax.jacfwd(f))(jnp.asarray(p)))
+    J_rev = np.asarray(jax.jit(jax.jacrev(f))(jnp.asarray(p)))
+    assert np.abs(J - J_rev).max() <= 1e-8 * np.abs(J).max()
+    check_against_fd(J, jax.jit(f), p)
