@@ -36,6 +36,7 @@ def check_tracking(res, speeds=True):
         assert tr["torque_max_Nm"] <= 60.0 + 1e-6, task
         assert tr["friction_violation_N"] <= 1e-3, task
         assert tr["swing_force_max_N"] <= 1e-6, task
+        assert tr["qp_failure"] is None, (task, tr["qp_failure"])
         if speeds and "stride_speed_error_max_m_s" in tr:
             assert tr["stride_speed_error_max_m_s"] <= tr["stride_speed_tolerance_m_s"], task
 
@@ -88,6 +89,14 @@ def test_controller_qp_matches_independent_solver(name, preset):
         sol_ctrl = solve_qp(*qp, iterations=WBC.qp_iterations, kappa=WBC.qp_kappa)
         assert float(sol_ctrl.primal_residual) <= 1e-8
         assert np.abs(np.asarray(sol_ctrl.z) - ref).max() <= 1e-2 * scale
+
+
+def test_qp_failure_is_reported_not_silent():
+    """A design whose hind leg fails on CROUCHED TROT: the first bad QP step is named."""
+    robot = get_robot("dog-v3")
+    res = evaluate(robot, robot.vector(robot.presets["paper:V3-SMAV+"]), steps=120, tasks=("crouched-trot",))
+    fail = res["tasks"]["crouched-trot"]["tracking"]["qp_failure"]
+    assert fail is not None and 60 < fail["step"] < 120 and fail["primal_residual"] > 1e-6
 
 
 def test_unknown_task_lists_valid_names():

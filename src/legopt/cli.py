@@ -131,6 +131,10 @@ def _print_tracking(name, d):
     print(f"  {name:14s} {m['smav']:9.1f} {m['pq']:9.1f} {m['pzr']:7.2f} {m['peak_torque_Nm']:6.1f} "
           f"{tr['height_error_max_m'] * 1e3:7.2f} {tr['roll_pitch_max_deg']:6.2f} {speed:>6s} "
           f"{tr['stance_drift_max_m'] * 1e3:6.2f} {tr['loop_residual_max_m']:8.1e} {'ok' if tr['finite'] else 'NaN'}")
+    if tr.get("qp_failure"):
+        f = tr["qp_failure"]
+        print(f"    ! QP did not converge at step {f['step']} (t = {f['t']:.3f} s): primal residual "
+              f"{f['primal_residual']:.1e}, dual residual {f['dual_residual']:.1e}; figures after it are not physical")
 
 
 _HEADER = ("  task              SMAV[N²m²]  PQ[W²]  PZR[W] τmax   dz[mm] rp[°]  dv[m/s] drift[mm] loop[m]")

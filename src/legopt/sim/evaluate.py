@@ -65,6 +65,19 @@ def stance_drift(traj: Trajectory):
     return worst
 
 
+QP_TOL = 1e-6
+
+
+def qp_failure(traj: Trajectory, tol: float = QP_TOL):
+    """The first step whose QP did not converge (primal or dual residual above tol, or not finite), else None."""
+    pr, du = np.asarray(traj.qp_primal), np.asarray(traj.qp_dual)
+    bad = ~(np.isfinite(pr) & np.isfinite(du) & (pr <= tol) & (du <= tol * 1e3))
+    if not bad.any():
+        return None
+    k = int(np.argmax(bad))
+    return {"step": k, "t": float(np.asarray(traj.t)[k]), "primal_residual": float(pr[k]), "dual_residual": float(du[k])}
+
+
 def tracking(traj: Trajectory, task: str, gait: pl.GaitConfig, mu: float, h: float = H) -> dict:
     q, u, tau, lam = (np.asarray(a) for a in (traj.q, traj.u, traj.tau, traj.lam))
     finite = bool(np.isfinite(q).all() and np.isfinite(tau).all())
@@ -84,10 +97,11 @@ def tracking(traj: Trajectory, task: str, gait: pl.GaitConfig, mu: float, h: flo
         "friction_violation_N": float(fric.max()),
         "swing_force_max_N": float(np.abs(np.where(c, 0.0, lam)).max()),
         "qp_primal_residual_max": float(np.asarray(traj.qp_primal).max()),
+        "qp_failure": qp_failure(traj),
     }
     spec = pl.task(task)
-    if spec.trot:
-        strides = stride_speeds(traj, gait, h)
+    strides = stride_speeds(traj, gait, h) if spec.trot else []
+    if strides:  # whole strides only: a short run may hold none
         # tolerance: 10 % of the target speed; trotting in place gets 10 % of the nominal 0.4 m/s
         tol = 0.1 * max(spec.velocity, 0.4)
         figures["stride_speed_m_s"] = [round(v, 4) for v, _, _ in strides]
