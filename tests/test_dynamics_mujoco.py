@@ -131,3 +131,17 @@ def test_condition_numbers(rng):
     for k in range(len(topo.loops)):
         s = np.linalg.svd(J[2 * k : 2 * k + 2], compute_uv=False)
         assert kappa[k] == pytest.approx(s[0] / s[1], rel=1e-10)
+
+
+def test_passive_condition_numbers():
+    """Per loop, the 2×2 Jacobian w.r.t. the joints it solves for: upper K and C, lower P and E."""
+    robot = get_robot("dog-v3")
+    topo, geom = robot.topology, robot.build(robot.defaults())
+    cols = loops.passive_columns(topo)
+    assert [tuple(topo.joint_names[c - 6] for c in cc) for cc in cols[:2]] == [("HL_K", "HL_C"), ("HL_P", "HL_E")]
+    q0 = jnp.asarray(solve_initial_state(robot, robot.defaults()).q0)
+    J = np.asarray(loops.loop_jacobian(topo, geom, q0))
+    kappa = np.asarray(loops.passive_condition_numbers(topo, geom, q0))
+    for k, cc in enumerate(cols):
+        s = np.linalg.svd(J[2 * k : 2 * k + 2][:, list(cc)], compute_uv=False)
+        assert kappa[k] == pytest.approx(s[0] / s[1], rel=1e-10)

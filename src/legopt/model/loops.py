@@ -127,14 +127,16 @@ def baumgarte_rhs(topo: Topology, geom: Geometry, q, u, alpha=BAUMGARTE_ALPHA, b
 def condition_numbers(topo: Topology, geom: Geometry, q):
     """Condition number σ_max/σ_min of each loop's 2×nv Jacobian (closed form via the 2×2 Gram matrix)."""
     J = loop_jacobian(topo, geom, q)
-    out = []
-    for k in range(len(topo.loops)):
-        Jk = J[2 * k : 2 * k + 2]
-        G = Jk @ Jk.T
-        tr, det = G[0, 0] + G[1, 1], G[0, 0] * G[1, 1] - G[0, 1] * G[1, 0]
-        disc = jnp.sqrt(jnp.maximum(tr * tr - 4.0 * det, 0.0))
-        out.append(jnp.sqrt((tr + disc) / jnp.maximum(tr - disc, 1e-300)))
+    out = [_cond_2rows(J[2 * k : 2 * k + 2]) for k in range(len(topo.loops))]
     return jnp.stack(out) if out else jnp.zeros((0,))
+
+
+def _cond_2rows(Jk):
+    """σ_max/σ_min of a 2×n matrix in closed form (eigenvalues of the 2×2 Gram matrix)."""
+    G = Jk @ Jk.T
+    tr, det = G[0, 0] + G[1, 1], G[0, 0] * G[1, 1] - G[0, 1] * G[1, 0]
+    disc = jnp.sqrt(jnp.maximum(tr * tr - 4.0 * det, 0.0))
+    return jnp.sqrt((tr + disc) / jnp.maximum(tr - disc, 1e-300))
 
 
 @lru_cache(maxsize=None)
@@ -164,9 +166,5 @@ def passive_condition_numbers(topo: Topology, geom: Geometry, q):
     J = loop_jacobian(topo, geom, q)
     out = []
     for k, cols in enumerate(passive_columns(topo)):
-        Jk = J[2 * k : 2 * k + 2][:, jnp.array(cols)]
-        G = Jk @ Jk.T
-        tr, det = G[0, 0] + G[1, 1], G[0, 0] * G[1, 1] - G[0, 1] * G[1, 0]
-        disc = jnp.sqrt(jnp.maximum(tr * tr - 4.0 * det, 0.0))
-        out.append(jnp.sqrt((tr + disc) / jnp.maximum(tr - disc, 1e-300)))
+        out.append(_cond_2rows(J[2 * k : 2 * k + 2][:, jnp.array(cols)]))
     return jnp.stack(out) if out else jnp.zeros((0,))
