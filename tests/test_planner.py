@@ -226,8 +226,10 @@ def test_raibert_feedback_moves_footholds():
         ks1, td1 = _touchdowns(tg1, st1, foot)
         np.testing.assert_array_equal(ks0, ks1)
         shift = td1 - td0
+        # the touchdown is measured one step before the spline ends, where the foothold's
+        # weight is just below 1: the shift is k·dv to within a fraction of a percent
         np.testing.assert_allclose(shift[:, :2], np.broadcast_to(
-            CFG.raibert_gain * np.array(dv[:2]), shift[:, :2].shape), atol=5e-5)
+            CFG.raibert_gain * np.array(dv[:2]), shift[:, :2].shape), rtol=5e-3, atol=1e-9)
         np.testing.assert_allclose(shift[:, 2], 0.0, atol=1e-12)
     # direct form: the foothold is linear in the velocity error with slope k
     v_ref, zeros = jnp.array([0.4, 0.0, 0.0]), jnp.zeros(4)

@@ -100,7 +100,7 @@ def _orientation_error(R):
 def assemble(topo: Topology, geom: Geometry, cfg: WBCConfig, q, u, D: Dynamics, base_R, tg: Targets) -> QPProblem:
     nv, nt, nl = topo.nv, topo.nu_act, 2 * len(topo.loops)
     n = nv + nt + 12 + nl
-    iu, it, iff, il = slice(0, nv), slice(nv, nv + nt), slice(nv + nt, nv + nt + 12), slice(nv + nt + 12, n)
+    iu, it, iff = slice(0, nv), slice(nv, nv + nt), slice(nv + nt, nv + nt + 12)
     S = topo.selection()
     c_flag = tg.contact  # (4,)
     J_ckc = loops.loop_jacobian(topo, geom, q)
