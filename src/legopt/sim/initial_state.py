@@ -87,11 +87,8 @@ def solve_initial_state(robot: Robot, p) -> StanceReport:
     p = np.asarray(p, dtype=float)
     robot.check_bounds(p)
     guess = robot.initial_guess(p)
-    q0, _ = _initial_state_jit(robot)(jnp.asarray(p), jnp.asarray(guess))
-    q0 = np.asarray(q0)
-    geom = robot.build(p)
-    res = np.asarray(stance_residual(robot, p, q0[7:]))
-    clos = np.asarray(loops.closure(topo, geom, q0))
+    q0, res, clos, J, points = _stance_jit(robot)(jnp.asarray(p), jnp.asarray(guess))
+    q0, res, clos, J = (np.asarray(a) for a in (q0, res, clos, J))
     loop_res = {lp.name: float(np.abs(clos[k]).max()) for k, lp in enumerate(topo.loops)}
     if not np.all(np.isfinite(res)) or np.abs(res).max() > 1e-9:
         worst = max(loop_res, key=loop_res.get) if loop_res else None
@@ -102,7 +99,6 @@ def solve_initial_state(robot: Robot, p) -> StanceReport:
             loop=worst,
             params=lp.params if lp else (),
         )
-    J = np.asarray(loops.loop_jacobian(topo, geom, q0))
     rank = int(np.linalg.matrix_rank(J)) if J.size else 0
     dof = {}
     for leg_foot in topo.feet:
@@ -111,45 +107,58 @@ def solve_initial_state(robot: Robot, p) -> StanceReport:
         rows = [r for r in range(J.shape[0]) if np.any(J[r, [5 + i for i in hinges]] != 0)]
         r = int(np.linalg.matrix_rank(J[rows])) if rows else 0
         dof[leg] = len(hinges) - r
-    _check_assembly_mode(robot, p, guess, q0)
+    _check_assembly_mode(robot, points)
     return StanceReport(q0, float(np.abs(res).max()), loop_res, rank, dof)
 
 
-def _check_assembly_mode(robot: Robot, p, guess, q0):
-    """Newton must not silently switch linkage branches: compare branch signs with the guess."""
+def _check_assembly_mode(robot: Robot, points):
+    """Newton must not silently switch linkage branches: compare branch signs with the guess.
+
+    `points`: (body positions, site positions) at the guess and at the solution.
+    """
     if robot.name != "dog-v3":
         return
     from ..designs.dog_v3 import assembly_mode
 
     topo = robot.topology
-    geom = robot.build(p)
-    for q, label in ((full_q(jnp.asarray(guess)), "guess"), (jnp.asarray(q0), "solution")):
-        kin = dyn.kinematics(topo, geom, q)
-        sites = np.asarray(dyn.site_positions(topo, geom, q, kin))
-        body_p = np.asarray(kin.p)
-        modes = {}
+    modes = []
+    for body_p, sites in ((np.asarray(points[0]), np.asarray(points[1])), (np.asarray(points[2]), np.asarray(points[3]))):
+        m = {}
         for leg in ("HL", "HR"):
             b = lambda n: body_p[topo.body_names.index(f"{leg}_{n}")]  # noqa: E731
             s = lambda n: sites[topo.site_names.index(f"{leg}_{n}")]  # noqa: E731
-            modes[leg] = assembly_mode(
+            m[leg] = assembly_mode(
                 {"T": b("crank"), "C": b("upper_coupler"), "D": s("knee_lever"),
                  "P": b("foot"), "E": b("lower_coupler"), "G": s("ankle_lever")}
             )
-        if label == "guess":
-            ref = modes
+        modes.append(m)
+    ref, sol = modes
     for leg in ("HL", "HR"):
         for k, name in enumerate(("upper_five_bar", "lower_four_bar")):
-            if modes[leg][k] != ref[leg][k]:
+            if sol[leg][k] != ref[leg][k]:
                 raise InfeasibleDesignError(
                     f"{leg}_{name} flipped assembly mode while solving the stance pose",
                     loop=f"{leg}_{name}",
                 )
 
 
+def _stance_quantities(robot: Robot, p, guess):
+    """Everything the host-side checks need, in one compiled call (eager ops cost ~0.4 s)."""
+    topo = robot.topology
+    geom = robot.build(p)
+    q0, _ = initial_state(robot, p, guess)
+    points = []
+    for q in (full_q(guess), q0):
+        kin = dyn.kinematics(topo, geom, q)
+        points += [kin.p, dyn.site_positions(topo, geom, q, kin)]
+    return (q0, stance_residual(robot, p, q0[7:]), loops.closure(topo, geom, q0),
+            loops.loop_jacobian(topo, geom, q0), tuple(points))
+
+
 _JIT_CACHE: dict = {}
 
 
-def _initial_state_jit(robot: Robot):
+def _stance_jit(robot: Robot):
     if robot.name not in _JIT_CACHE:
-        _JIT_CACHE[robot.name] = jax.jit(lambda p, g: initial_state(robot, p, g))
+        _JIT_CACHE[robot.name] = jax.jit(lambda p, g: _stance_quantities(robot, p, g))
     return _JIT_CACHE[robot.name]
