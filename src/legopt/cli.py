@@ -188,6 +188,85 @@ def print_gradient(d):
     print(f"  wall time {d['wall_time_s']:.2f} s{extra}")
 
 
+def _initial_design(args):
+    """--init FILE (a design JSON) or --init PRESET (a named initial design of the robot)."""
+    from .designs import get_robot, load_design
+    from .errors import DesignError
+
+    robot = get_robot(args.robot)
+    if args.init is None:
+        return robot, robot.defaults(), None
+    if Path(args.init).exists():
+        return robot, load_design(robot, args.init).p, Path(args.init).stem
+    if args.init in robot.presets:
+        return robot, robot.vector(robot.presets[args.init]), args.init
+    raise DesignError(f"--init {args.init}: no such design file, and not a preset of {robot.name} "
+                      f"(presets: {', '.join(robot.presets) or 'none'})")
+
+
+def cmd_optimize(args) -> dict:
+    from .optimize import lbfgs
+    from .optimize.objective import ObjectiveSpec
+    from .optimize.store import RunStore
+
+    progress = lambda msg: print(msg, file=sys.stderr, flush=True)  # noqa: E731  (stdout stays clean for --json)
+    if args.resume:
+        return lbfgs.optimize(RunStore.open(args.out), progress)
+    robot, p0, init_name = _initial_design(args)
+    fixed = tuple(x for x in (args.fix or "").split(",") if x)
+    tasks = tuple(args.tasks.split(",")) if args.tasks else ObjectiveSpec().tasks
+    spec = ObjectiveSpec(metric=args.metric, steps=args.steps, tasks=tasks)
+    options = lbfgs.Options(max_iter=args.max_iter, mode=args.mode)
+    progress(f"optimizing {robot.name} ({init_name or 'defaults'}) for {args.metric.upper()}, "
+             f"{len(tasks)} tasks × {args.steps} steps, fixed: {', '.join(fixed) or 'none'} → {args.out}")
+    return lbfgs.start(args.out, robot, p0, spec, fixed, options, init_name, progress)
+
+
+def print_optimize(d):
+    print(f"{d['robot']} {d['metric'].upper()}: {d['status']} ({d['message']}) after {d['iterations']} iterations, "
+          f"{d['evaluations']} evaluations ({d['rejected']} rejected), {d['elapsed_s']:.0f} s")
+    for name in d["final"]["params"]:
+        a, b = d["initial"]["params"][name], d["final"]["params"][name]
+        print(f"  {name:4s} {a: .5f} → {b: .5f}" + ("" if name in d["free"] else "  (fixed)"))
+    for k in ("L", "smav", "pq", "pzr", "cond_max"):
+        print(f"  {k:8s} {d['initial'][k]: .6g} → {d['final'][k]: .6g}")
+
+
+def cmd_table(args) -> dict:
+    from .report.table import baseline_column, run_column
+
+    cols = [run_column(r) for r in args.runs]
+    if args.baseline:
+        cols.insert(0, baseline_column(args.steps))
+    return {"columns": cols}
+
+
+def print_table(d, fmt="text"):
+    from .report.table import format_table
+
+    print(format_table(d["columns"], fmt), end="")
+
+
+def cmd_draw(args) -> dict:
+    from .optimize.store import RunStore
+    from .optimize.lbfgs import load_config
+    from .report.drawing import draw_legs
+
+    panels = []
+    for r in args.runs:
+        store = RunStore.open(r)
+        robot, p0, *_ = load_config(store.config)
+        res = store.result
+        if res is None:
+            from .optimize.store import RunError
+
+            raise RunError(f"{r}: the run has not finished (no result.json); resume it first")
+        p1 = np.array([res["final"]["params"][n] for n in robot.names])
+        panels.append((Path(r).name, robot, p0, p1))
+    draw_legs(panels, args.out, args.leg)
+    return {"out": args.out, "runs": list(args.runs)}
+
+
 def _add_design_args(p):
     from .designs import DEFAULT_ROBOT
 
@@ -223,6 +302,33 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--steps", type=int, default=508)
     p.add_argument("--fix", default=None, help="comma-separated parameters held fixed, e.g. a2,xi")
     p.set_defaults(run=cmd_gradient, show=print_gradient)
+    p = sub.add_parser("optimize", help="L-BFGS-B design optimization on the exact gradient, checkpointed every evaluation")
+    p.add_argument("--robot", default="dog-v3", help="dog-v2-femur or dog-v3 (default)")
+    p.add_argument("--metric", default="smav", choices=["smav", "pq", "pzr"])
+    p.add_argument("--init", default=None, help="initial design: a JSON file or a preset name (e.g. V3-SMAV); default: the robot's defaults")
+    p.add_argument("--fix", default=None, help="comma-separated parameters held fixed, e.g. a2,xi")
+    p.add_argument("--steps", type=int, default=508, help="time steps of 8.3 ms per task (default 508)")
+    p.add_argument("--tasks", default=None, help="comma-separated tasks (default: all four of Table I)")
+    p.add_argument("--max-iter", type=int, default=40)
+    p.add_argument("--mode", default="reverse", choices=["forward", "reverse", "fd"], help="gradient mode")
+    p.add_argument("--out", required=True, help="run folder (config, journal, iteration log, final design + MJCF)")
+    p.add_argument("--resume", action="store_true", help="continue the run in --out from its journal (its config rules)")
+    p.add_argument("--json", action="store_true", help="machine-readable output")
+    p.set_defaults(run=cmd_optimize, show=print_optimize)
+    p = sub.add_parser("table", help="Table II from run folders: initial → optimized parameters, iterations, metrics")
+    p.add_argument("runs", nargs="+", help="run folders")
+    p.add_argument("--baseline", action="store_true", help="add the Dog V2 baseline column (evaluated now)")
+    p.add_argument("--steps", type=int, default=508, help="horizon of the baseline evaluation")
+    g = p.add_mutually_exclusive_group()
+    g.add_argument("--json", action="store_true", help="machine-readable output")
+    g.add_argument("--csv", action="store_true", help="CSV output")
+    p.set_defaults(run=cmd_table, show=print_table)
+    p = sub.add_parser("draw", help="drawings of the initial and optimized hind legs of runs (the paper's Fig. 5), PNG")
+    p.add_argument("runs", nargs="+", help="finished run folders")
+    p.add_argument("--out", required=True, help="output PNG")
+    p.add_argument("--leg", default="HL", help="leg to draw (default HL, a hind leg)")
+    p.add_argument("--json", action="store_true", help="machine-readable output")
+    p.set_defaults(run=cmd_draw, show=lambda d: print(f"wrote {d['out']} ({len(d['runs'])} runs)"))
     return parser
 
 
@@ -238,6 +344,8 @@ def main(argv=None) -> int:
         return 2
     if args.json:
         print(json.dumps(result, indent=2))
+    elif getattr(args, "csv", False):
+        args.show(result, "csv")
     else:
         args.show(result)
     return 0

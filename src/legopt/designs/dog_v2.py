@@ -14,6 +14,7 @@ from __future__ import annotations
 import jax.numpy as jnp
 import numpy as np
 
+from ..errors import InfeasibleDesignError
 from .base import Parameter, Robot
 from .quadruped import (
     FOOT_RADIUS,
@@ -49,7 +50,10 @@ def _make(name: str, knee_fraction: float, description: str) -> Robot:
         q = []
         for leg in LEGS:
             femur = float(p[0]) if leg[0] == "H" else FRONT_FEMUR
-            phi_f, phi_s = two_link_ik(femur, L0 - femur, NOMINAL_HEIGHT - FOOT_RADIUS)
+            try:
+                phi_f, phi_s = two_link_ik(femur, L0 - femur, NOMINAL_HEIGHT - FOOT_RADIUS)
+            except InfeasibleDesignError as e:
+                raise InfeasibleDesignError(f"{leg}: {e} (parameter p1)", params=("p1",)) from None
             q += [0.0, phi_f + np.pi / 2, phi_s - phi_f]
         return np.array(q)
 

@@ -208,7 +208,7 @@ def hind_leg_guess(p, leg: str = "HL"):
     depth = NOMINAL_HEIGHT - FOOT_RADIUS
     try:
         phi_f, phi_t = two_link_ik(g["a3"] + g["f"], g["b2"], depth, knee_back=False)
-    except ValueError:
+    except InfeasibleDesignError:
         raise InfeasibleDesignError(
             f"{leg} leg cannot put its foot {depth * 1e3:.0f} mm below the hip with a3 + f = "
             f"{(g['a3'] + g['f']) * 1e3:.1f} mm and b2 = {g['b2'] * 1e3:.1f} mm (parameters a3, b2)",

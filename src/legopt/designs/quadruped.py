@@ -13,6 +13,7 @@ from typing import NamedTuple
 import jax.numpy as jnp
 import numpy as np
 
+from ..errors import InfeasibleDesignError
 from ..model.tree import PITCH_AXIS, ROLL_AXIS, TINY_INERTIA, TINY_MASS, Geometry, Loop, Topology
 
 LEGS = ("FL", "FR", "HL", "HR")
@@ -165,7 +166,9 @@ def two_link_ik(femur: float, shank: float, depth: float, knee_back: bool = True
     """Hip and knee angles putting the foot `depth` straight below the hip (knee behind by default)."""
     c = (femur**2 + shank**2 - depth**2) / (2 * femur * shank)
     if not -1.0 <= c <= 1.0:
-        raise ValueError(f"two-link leg {femur:.3f}+{shank:.3f} m cannot reach depth {depth:.3f} m")
+        raise InfeasibleDesignError(
+            f"two-link leg femur {femur:.4f} m + shank {shank:.4f} m cannot reach the stance depth {depth:.4f} m "
+            f"with a bent knee (needs |femur − shank| < depth < femur + shank)", loop=None)
     knee_inner = np.arccos(c)  # interior angle at the knee
     alpha = np.arccos((femur**2 + depth**2 - shank**2) / (2 * femur * depth))  # femur off the vertical
     sign = -1.0 if knee_back else 1.0

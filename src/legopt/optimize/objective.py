@@ -14,12 +14,16 @@ with loss_t the chosen metric (SMAV, −PQ or PZR) of task t's closed-loop rollo
 
 All modes see exactly the same L. The stance guess of Newton's method is computed on
 the host from p and is not differentiated (the root is, by the implicit function theorem).
+
+The compiled functions take the metric as a one-hot weight on the loss vector and the
+full parameter vector, so one compilation (per robot, horizon, controller) serves every
+metric and every fixed subset — the six Table II runs of Dog V3 compile once.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-from functools import cached_property
+from dataclasses import dataclass, field, replace
+from functools import cached_property, lru_cache
 
 import jax
 import jax.numpy as jnp
@@ -86,7 +90,9 @@ def design_losses(robot: Robot, spec: ObjectiveSpec, p, guess, s0: bool = True):
         barrier = mt.condition_barrier(trajs.loop_cond, spec.cond_threshold, spec.cond_max,
                                        spec.barrier_weight, spec.barrier_delta)
     aux = {"smav": weighted[0], "pq": weighted[1], "pzr": weighted[2], "barrier": barrier,
-           "cond_max": jnp.max(trajs.loop_cond, initial=0.0)}
+           "cond_max": jnp.max(trajs.loop_cond, initial=0.0),
+           # worst QP residuals over all steps and tasks: the optimizer rejects a non-converged rollout
+           "qp_primal_max": jnp.max(trajs.qp_primal), "qp_dual_max": jnp.max(trajs.qp_dual)}
     return jnp.stack([weighted[0], -weighted[1], weighted[2]]) + barrier, aux
 
 
@@ -96,9 +102,35 @@ def design_loss(robot: Robot, spec: ObjectiveSpec, p, guess, s0: bool = True):
     return losses[mt.METRICS.index(spec.metric)], aux
 
 
+def metric_weights(metric: str):
+    """One-hot weight selecting `metric`'s loss from the vector of design_losses."""
+    return jnp.asarray(np.eye(len(mt.METRICS))[mt.METRICS.index(metric)])
+
+
+@lru_cache(maxsize=None)
+def _compiled(robot: Robot, spec: ObjectiveSpec):
+    """value, reverse and forward functions of (p or x, …, w, guess), jitted once per robot and spec
+    (spec.metric is normalised away by the caller: w selects the metric at run time)."""
+
+    def f(p, w, guess):
+        losses, aux = design_losses(robot, spec, p, guess)
+        return w @ losses, aux
+
+    def forward(x, base, idx, w, guess):
+        # the loss rides along as aux, so the primal is computed once beside the n_free tangents
+        def fx(x):
+            val, aux = f(base.at[idx].set(x), w, guess)
+            return val, (val, aux)
+
+        g, (val, aux) = jax.jacfwd(fx, has_aux=True)(x)
+        return (val, aux), g
+
+    return jax.jit(f), jax.jit(jax.value_and_grad(f, has_aux=True)), jax.jit(forward)
+
+
 @dataclass(frozen=True, eq=False)
 class Objective:
-    """L restricted to the free parameters of a design; jitted once per instance."""
+    """L restricted to the free parameters of a design."""
 
     robot: Robot
     spec: ObjectiveSpec
@@ -117,29 +149,13 @@ class Objective:
         """Full parameter vector from the free ones (works on JAX tracers and numpy)."""
         return jnp.asarray(self.base, dtype=float).at[self._free_idx].set(x)
 
-    def _f(self, x, guess):
-        return design_loss(self.robot, self.spec, self.full(x), guess)
+    @cached_property
+    def _fns(self):
+        return _compiled(self.robot, replace(self.spec, metric=mt.METRICS[0]))
 
     @cached_property
-    def _value(self):
-        return jax.jit(self._f)
-
-    @cached_property
-    def _reverse(self):
-        return jax.jit(jax.value_and_grad(self._f, has_aux=True))
-
-    @cached_property
-    def _forward(self):
-        def vg(x, guess):
-            # the loss rides along as aux, so the primal is computed once beside the n_p tangents
-            def f(x):
-                val, aux = self._f(x, guess)
-                return val, (val, aux)
-
-            g, (val, aux) = jax.jacfwd(f, has_aux=True)(x)
-            return (val, aux), g
-
-        return jax.jit(vg)
+    def _w(self):
+        return metric_weights(self.spec.metric)
 
     def guess(self, x):
         """Host side: check the design (bounds, closure, assembly mode) and return Newton's start."""
@@ -148,16 +164,18 @@ class Objective:
         return jnp.asarray(self.robot.initial_guess(p))
 
     def value(self, x) -> tuple[float, dict]:
-        val, aux = self._value(jnp.asarray(x, dtype=float), self.guess(x))
+        val, aux = self._fns[0](self.full(jnp.asarray(x, dtype=float)), self._w, self.guess(x))
         return float(val), {k: float(v) for k, v in aux.items()}
 
     def value_and_grad(self, x, mode: str = "reverse"):
         """(L, aux, dL/dx) with dL/dx over the free parameters, in the given mode."""
         x = np.asarray(x, dtype=float)
-        if mode == "reverse":
-            (val, aux), g = self._reverse(jnp.asarray(x), self.guess(x))
+        if mode == "reverse":  # the adjoint costs the same for all n_p: differentiate the full vector
+            (val, aux), g = self._fns[1](self.full(jnp.asarray(x)), self._w, self.guess(x))
+            g = np.asarray(g)[self._free_idx]
         elif mode == "forward":
-            (val, aux), g = self._forward(jnp.asarray(x), self.guess(x))
+            (val, aux), g = self._fns[2](jnp.asarray(x), jnp.asarray(self.base, dtype=float),
+                                         jnp.asarray(self._free_idx), self._w, self.guess(x))
         elif mode == "fd":
             val, aux = self.value(x)
             g = np.zeros_like(x)

@@ -1,0 +1,119 @@
+"""The results store: one folder per optimization run, enough to reproduce it alone.
+
+    runs/NAME/
+      config.json        robot, metric, initial design, fixed set, horizon, tasks, optimizer
+                         options, barrier, controller gains and gait — everything the run used
+      evaluations.jsonl  the journal: every objective evaluation (x, L, ∇L, metrics, wall time),
+                         appended and fsynced as it is computed — the checkpoint
+      iterations.jsonl   one line per L-BFGS iteration (objective, |g|, design, metrics, time)
+      result.json        status, message, counts, initial and final design (when finished)
+      design.json        the optimized design, loadable with --design
+      design.xml         its MJCF
+
+A killed run loses at most the evaluation in flight: `--resume` replays the journal
+through the (deterministic) optimizer and continues from where it stopped.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+
+from ..errors import LegoptError
+
+FORMAT = "legopt-run/1"
+CONFIG, EVALS, ITERS, RESULT, DESIGN, MJCF = (
+    "config.json", "evaluations.jsonl", "iterations.jsonl", "result.json", "design.json", "design.xml")
+
+
+class RunError(LegoptError):
+    """A run folder that is missing, not a run, inconsistent, or already taken."""
+
+
+def _read_jsonl(path: Path) -> list[dict]:
+    """Records of a JSON-lines file; a torn last line (killed mid-write) is dropped from the file."""
+    if not path.exists():
+        return []
+    lines = path.read_text().splitlines()
+    out = []
+    for i, line in enumerate(lines):
+        try:
+            out.append(json.loads(line))
+        except json.JSONDecodeError:
+            if i != len(lines) - 1:
+                raise RunError(f"{path}: line {i + 1} is not JSON (the file is corrupted)") from None
+            path.write_text("".join(json.dumps(r) + "\n" for r in out))  # keep the valid records only
+    return out
+
+
+class RunStore:
+    def __init__(self, path: str | Path):
+        self.path = Path(path)
+
+    # -- creating and opening -------------------------------------------------------------
+    @classmethod
+    def create(cls, path, config: dict) -> "RunStore":
+        store = cls(path)
+        if store.path.exists() and any(store.path.iterdir()):
+            raise RunError(f"run folder {store.path} already exists and is not empty; "
+                           f"pass --resume to continue it, or choose another --out")
+        store.path.mkdir(parents=True, exist_ok=True)
+        store._write_json(CONFIG, {"format": FORMAT, **config})
+        return store
+
+    @classmethod
+    def open(cls, path) -> "RunStore":
+        store = cls(path)
+        if not store.path.is_dir():
+            raise RunError(f"{store.path} is not a folder (expected a legopt run folder)")
+        cfg = store.path / CONFIG
+        try:
+            data = json.loads(cfg.read_text())
+        except FileNotFoundError:
+            raise RunError(f"{store.path} is not a legopt run folder: it has no {CONFIG}") from None
+        except json.JSONDecodeError as e:
+            raise RunError(f"{cfg} is not valid JSON: {e}") from None
+        if not isinstance(data, dict) or data.get("format") != FORMAT:
+            raise RunError(f"{cfg} is not a legopt run config (format {data.get('format') if isinstance(data, dict) else None!r}, "
+                           f"expected {FORMAT!r})")
+        return store
+
+    # -- reading ------------------------------------------------------------------------
+    @property
+    def config(self) -> dict:
+        return json.loads((self.path / CONFIG).read_text())
+
+    def evaluations(self) -> list[dict]:
+        return _read_jsonl(self.path / EVALS)
+
+    def iterations(self) -> list[dict]:
+        return _read_jsonl(self.path / ITERS)
+
+    @property
+    def result(self) -> dict | None:
+        f = self.path / RESULT
+        return json.loads(f.read_text()) if f.exists() else None
+
+    # -- writing ------------------------------------------------------------------------
+    def _append(self, name: str, record: dict) -> None:
+        with open(self.path / name, "a") as f:
+            f.write(json.dumps(record) + "\n")
+            f.flush()
+            os.fsync(f.fileno())  # a checkpoint is only one if it survives a kill
+
+    def append_evaluation(self, record: dict) -> None:
+        self._append(EVALS, record)
+
+    def append_iteration(self, record: dict) -> None:
+        self._append(ITERS, record)
+
+    def _write_json(self, name: str, data: dict) -> None:
+        tmp = self.path / (name + ".tmp")
+        tmp.write_text(json.dumps(data, indent=2) + "\n")
+        tmp.replace(self.path / name)  # atomic: never a half-written result
+
+    def write_result(self, result: dict, design: dict, mjcf: str) -> None:
+        self._write_json(DESIGN, design)
+        (self.path / MJCF).write_text(mjcf)
+        self._write_json(RESULT, result)

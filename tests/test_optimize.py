@@ -1,0 +1,178 @@
+"""L-BFGS-B driver, results store and resume (issue: design optimization).
+
+Most tests drive the real driver and store with an analytic stand-in for the rollout
+objective (fast, exact); one runs the real closed-loop objective on a reduced horizon
+and checks that a killed-and-resumed run ends exactly where an uninterrupted one does.
+"""
+
+import json
+
+import numpy as np
+import pytest
+
+from legopt.cli import main
+from legopt.control import planner as pl
+from legopt.designs import get_robot
+from legopt.errors import InfeasibleDesignError
+from legopt.optimize import lbfgs
+from legopt.optimize.objective import ObjectiveSpec
+from legopt.optimize.store import EVALS, ITERS, RunError, RunStore
+
+V2F = get_robot("dog-v2-femur")
+V3 = get_robot("dog-v3")
+SPEC = ObjectiveSpec(metric="smav", steps=100, tasks=("nominal-trot",),
+                     gait=pl.GaitConfig(settle_time=0.1, ramp_time=0.4))
+
+
+class Bowl:
+    """L(p1) = 100 + 1e4 (p1 − 0.17)², refused (like a linkage that cannot close) below p1 = 0.12."""
+
+    def __init__(self, robot, spec, base, fixed=()):
+        self.robot, self.spec, self.base, self.free, self.calls = robot, spec, np.asarray(base), ("p1",), 0
+
+    def full(self, x):
+        return np.asarray(x, dtype=float)
+
+    def value_and_grad(self, x, mode):
+        self.calls += 1
+        p1 = float(x[0])
+        if p1 < 0.12:
+            raise InfeasibleDesignError(f"p1 = {p1:.3f} m: stand-in for a loop that cannot close", params=("p1",))
+        L = 100 + 1e4 * (p1 - 0.17) ** 2
+        aux = {"smav": L, "pq": -L, "pzr": 1.0, "barrier": 0.0, "cond_max": 0.0, "qp_primal_max": 0.0, "qp_dual_max": 0.0}
+        return L, aux, np.array([2e4 * (p1 - 0.17)])
+
+
+@pytest.fixture
+def bowl(monkeypatch):
+    made = []
+
+    def make(robot, spec, p, fixed=()):
+        made.append(Bowl(robot, spec, p, fixed))
+        return made[-1]
+
+    monkeypatch.setattr(lbfgs, "make_objective", make)
+    return made
+
+
+def quiet(msg):
+    pass
+
+
+def test_converges_and_rejects_infeasible_trial_points(tmp_path, bowl):
+    res = lbfgs.start(tmp_path / "run", V2F, V2F.defaults(), SPEC, progress=quiet)
+    assert res["success"] and res["status"] == "converged" and res["iterations"] <= 40
+    assert res["final"]["params"]["p1"] == pytest.approx(0.17, abs=1e-4)
+    store = RunStore.open(tmp_path / "run")
+    evals = store.evaluations()
+    rejected = [e for e in evals if e["status"] == "rejected"]
+    # the first step of L-BFGS-B runs to the bound p1 = 0.05, which is refused and backtracked
+    assert rejected and "cannot close" in rejected[0]["reason"] and all(np.isnan(e["L"]) for e in rejected)
+    its = store.iterations()
+    assert [i["iter"] for i in its] == list(range(len(its))) and len(its) == res["iterations"] + 1
+    for key in ("L", "grad_norm", "params", "smav", "pq", "pzr", "elapsed_s"):
+        assert key in its[-1]
+    assert json.loads((tmp_path / "run" / "design.json").read_text())["params"]["p1"] == res["final"]["params"]["p1"]
+    assert "<mujoco" in (tmp_path / "run" / "design.xml").read_text()
+
+
+def test_resume_after_kill_equals_uninterrupted(tmp_path, bowl, monkeypatch):
+    full = lbfgs.start(tmp_path / "a", V2F, V2F.defaults(), SPEC, progress=quiet)
+    n_full = len(RunStore(tmp_path / "a").evaluations())
+
+    real = Bowl.value_and_grad
+
+    def dies_at_4th(self, x, mode):
+        if self.calls == 3:
+            raise KeyboardInterrupt  # killed while computing the 4th evaluation
+        return real(self, x, mode)
+
+    monkeypatch.setattr(Bowl, "value_and_grad", dies_at_4th)
+    with pytest.raises(KeyboardInterrupt):
+        lbfgs.start(tmp_path / "b", V2F, V2F.defaults(), SPEC, progress=quiet)
+    store = RunStore.open(tmp_path / "b")
+    assert len(store.evaluations()) == 3 and store.result is None
+    with open(tmp_path / "b" / EVALS, "a") as f:
+        f.write('{"n": 3, "z": [0.1')  # and the kill tore the line being written
+    monkeypatch.setattr(Bowl, "value_and_grad", real)
+    resumed = lbfgs.optimize(store, progress=quiet)
+    assert bowl[-1].calls == n_full - 3  # the journal answered the first three
+    assert resumed["final"] == full["final"] and resumed["iterations"] == full["iterations"]
+    strip = lambda its: [{k: v for k, v in i.items() if k != "elapsed_s"} for i in its]  # noqa: E731 (wall time differs)
+    assert strip(store.iterations()) == strip(RunStore(tmp_path / "a").iterations())
+
+
+def test_resume_refuses_a_changed_config(tmp_path, bowl, monkeypatch):
+    real = Bowl.value_and_grad
+    monkeypatch.setattr(Bowl, "value_and_grad",
+                        lambda self, x, m: (_ for _ in ()).throw(KeyboardInterrupt) if self.calls == 2 else real(self, x, m))
+    with pytest.raises(KeyboardInterrupt):
+        lbfgs.start(tmp_path / "r", V2F, V2F.defaults(), SPEC, progress=quiet)
+    monkeypatch.setattr(Bowl, "value_and_grad", real)
+    cfg = json.loads((tmp_path / "r" / "config.json").read_text())
+    cfg["init"]["params"]["p1"] = 0.3
+    (tmp_path / "r" / "config.json").write_text(json.dumps(cfg))
+    with pytest.raises(RunError, match="resume diverged at evaluation 0"):
+        lbfgs.optimize(RunStore.open(tmp_path / "r"), progress=quiet)
+
+
+def test_bad_run_folders(tmp_path):
+    with pytest.raises(RunError, match="has no config.json"):
+        RunStore.open(tmp_path)
+    with pytest.raises(RunError, match="is not a folder"):
+        RunStore.open(tmp_path / "nope")
+    (tmp_path / "x").mkdir()
+    (tmp_path / "x" / "config.json").write_text('{"robot": "dog-v3"}')
+    with pytest.raises(RunError, match="not a legopt run config"):
+        RunStore.open(tmp_path / "x")
+    cfg = lbfgs.run_config(V2F, V2F.defaults(), SPEC)
+    cfg["spec"]["wbc"]["kp_typo"] = 1.0
+    with pytest.raises(RunError, match="spec.wbc: unknown key.*kp_typo"):
+        lbfgs.load_config(cfg)
+    assert main(["table", str(tmp_path)]) == 2
+    assert main(["optimize", "--resume", "--out", str(tmp_path / "nope")]) == 2
+
+
+def test_config_round_trip():
+    cfg = json.loads(json.dumps(lbfgs.run_config(V3, V3.defaults(), SPEC, ("a2", "xi"), lbfgs.Options(max_iter=7))))
+    robot, p0, spec, fixed, options = lbfgs.load_config(cfg)
+    assert robot is V3 and np.array_equal(p0, V3.defaults()) and spec == SPEC
+    assert fixed == ("a2", "xi") and options.max_iter == 7
+
+
+def test_infeasible_init_is_refused_before_any_iteration(tmp_path, capsys):
+    bad = tmp_path / "bad.json"
+    bad.write_text(json.dumps({"robot": "dog-v3", "params": {"a1": 0.02, "a5": 0.05}}))
+    assert main(["optimize", "--init", str(bad), "--out", str(tmp_path / "run")]) == 2
+    err = capsys.readouterr().err
+    assert "upper_five_bar cannot close" in err and "a1" in err
+    assert not (tmp_path / "run").exists()
+    assert main(["optimize", "--init", "V3-NOPE", "--out", str(tmp_path / "run")]) == 2
+    assert "presets: V3-SMAV+" in capsys.readouterr().err
+
+
+def test_real_rollout_objective_resume(tmp_path, monkeypatch):
+    """The closed-loop objective (Dog V2 femur, 100 steps of NOMINAL TROT): kill after 3
+    evaluations, resume, and end on exactly the uninterrupted run's design."""
+    opts = lbfgs.Options(max_iter=3)
+    full = lbfgs.start(tmp_path / "a", V2F, V2F.defaults(), SPEC, options=opts, progress=quiet)
+    assert full["final"]["L"] < full["initial"]["L"]  # it improves SMAV
+    real = lbfgs._Journaled._compute
+    count = {"n": 0}
+
+    def killed(self, z):
+        if count["n"] == 3:
+            raise KeyboardInterrupt
+        count["n"] += 1
+        return real(self, z)
+
+    monkeypatch.setattr(lbfgs._Journaled, "_compute", killed)
+    with pytest.raises(KeyboardInterrupt):
+        lbfgs.start(tmp_path / "b", V2F, V2F.defaults(), SPEC, options=opts, progress=quiet)
+    monkeypatch.setattr(lbfgs._Journaled, "_compute", real)
+    resumed = lbfgs.optimize(RunStore.open(tmp_path / "b"), progress=quiet)
+    assert resumed["final"]["params"] == full["final"]["params"] and resumed["final"]["L"] == full["final"]["L"]
+    # CLI on the finished runs: the table and the drawing
+    assert main(["table", str(tmp_path / "a"), "--json"]) == 0
+    assert main(["draw", str(tmp_path / "a"), str(tmp_path / "b"), "--out", str(tmp_path / "fig5.png")]) == 0
+    assert (tmp_path / "fig5.png").stat().st_size > 10_000
