@@ -71,15 +71,20 @@ def relaxed_log_barrier(h, mu, delta):
 
 
 def condition_barrier(cond, threshold, cond_max, mu, delta):
-    """Penalty on closed-chain condition numbers above `threshold`, growing as they near `cond_max`.
+    """Penalty on closed-chain condition numbers κ above `threshold`, growing as they near `cond_max`.
 
-    The relaxed log-barrier of h = cond_max − κ minus its tangent at the threshold: zero with
-    zero slope for κ ≤ threshold, convex and C¹ above, finite (quadratic) past cond_max − δ, so
-    a line search that strays there is pushed back rather than broken. Mean over steps and loops.
+    It acts on the reciprocal ρ = 1/κ = σ_min/σ_max, the chain's distance to singularity, which
+    varies smoothly (like an angle) through a near-flat linkage, where κ itself spikes as 1/ρ and
+    its slope as 1/ρ²: a barrier in κ made the gradient of a design that passes near a dead point
+    10⁸ and stalled L-BFGS (measured at the Table II initial designs). The relaxed log-barrier of
+    h = ρ − 1/cond_max (δ in units of ρ) minus its tangent at ρ = 1/threshold: zero with zero
+    slope for κ ≤ threshold, convex and C¹ above, finite (quadratic) for κ → ∞, so a line search
+    that strays there is pushed back rather than broken. Mean over steps and loops.
     """
     if cond.size == 0:
         return jnp.zeros(())
-    h = cond_max - cond
-    h0 = cond_max - threshold
+    rho = 1.0 / cond
+    h = rho - 1.0 / cond_max
+    h0 = 1.0 / threshold - 1.0 / cond_max
     b = relaxed_log_barrier(h, mu, delta) - relaxed_log_barrier(jnp.asarray(h0), mu, delta) + mu / h0 * (h - h0)
     return jnp.mean(jnp.where(cond > threshold, b, 0.0))

@@ -135,8 +135,9 @@ def _cond_2rows(Jk):
     """σ_max/σ_min of a 2×n matrix in closed form (eigenvalues of the 2×2 Gram matrix)."""
     G = Jk @ Jk.T
     tr, det = G[0, 0] + G[1, 1], G[0, 0] * G[1, 1] - G[0, 1] * G[1, 0]
-    disc = jnp.sqrt(jnp.maximum(tr * tr - 4.0 * det, 0.0))
-    return jnp.sqrt((tr + disc) / jnp.maximum(tr - disc, 1e-300))
+    disc = jnp.sqrt(jnp.maximum(tr * tr - 4.0 * det, 1e-300))  # floor: a finite slope at κ = 1
+    lam_max = 0.5 * (tr + disc)
+    return lam_max / jnp.sqrt(jnp.maximum(det, 1e-300))  # √(λmax/λmin) with λmin = det/λmax: no cancellation
 
 
 @lru_cache(maxsize=None)

@@ -1,8 +1,9 @@
 """The design objective L(p) (paper eq. 11) and its gradient in three modes.
 
-    L(p) = Σ_t w_t · loss_t(p) / Σ_t w_t  +  barrier(κ(J_CKC) along the rollouts)
+    L(p) = Σ_t w_t · loss_t(p) / Σ_t w_t  +  μ_m · barrier(1/κ(J_CKC) along the rollouts)
 
-with loss_t the chosen metric (SMAV, −PQ or PZR) of task t's closed-loop rollout.
+with loss_t the chosen metric m (SMAV, −PQ or PZR) of task t's closed-loop rollout and
+μ_m = barrier_weight · METRIC_SCALE[m] (metrics.condition_barrier).
 
 * ``forward`` — `jax.jacfwd`: the paper's direct sensitivity analysis (eq. 12), one
   tangent per free parameter pushed through x0(p) (eq. 9) and all N steps;
@@ -38,6 +39,9 @@ from ..sim.initial_state import solve_initial_state
 from ..sim.rollout import N, simulate, task_params
 
 MODES = ("forward", "reverse", "fd")
+# The barrier's weight is given relative to each metric's scale — Dog V2's values in the paper's
+# Table II (1183 N²m², −427 W², 24 W) — so one μ means the same push whichever metric is optimized.
+METRIC_SCALE = {"smav": 1000.0, "pq": 1000.0, "pzr": 25.0}
 FD_STEP = 1e-5
 
 
@@ -51,8 +55,8 @@ class ObjectiveSpec:
     barrier: bool = True
     cond_threshold: float = 50.0  # κ(J_CKC) above which the barrier acts
     cond_max: float = 500.0  # where the (unrelaxed) barrier would be infinite
-    barrier_weight: float = 1.0  # μ, in the metric's units
-    barrier_delta: float = 10.0  # relaxation width δ of the log-barrier
+    barrier_weight: float = 1.0  # μ, relative to the metric's scale (METRIC_SCALE)
+    barrier_delta: float = 1e-3  # relaxation width δ of the log-barrier, in units of 1/κ
     wbc: WBCConfig = field(default_factory=WBCConfig)
     gait: pl.GaitConfig = field(default_factory=pl.GaitConfig)
 
@@ -89,11 +93,12 @@ def design_losses(robot: Robot, spec: ObjectiveSpec, p, guess, s0: bool = True):
     if spec.barrier and topo.loops:
         barrier = mt.condition_barrier(trajs.loop_cond, spec.cond_threshold, spec.cond_max,
                                        spec.barrier_weight, spec.barrier_delta)
-    aux = {"smav": weighted[0], "pq": weighted[1], "pzr": weighted[2], "barrier": barrier,
+    aux = {"smav": weighted[0], "pq": weighted[1], "pzr": weighted[2], "barrier": barrier,  # × METRIC_SCALE in L
            "cond_max": jnp.max(trajs.loop_cond, initial=0.0),
            # worst QP residuals over all steps and tasks: the optimizer rejects a non-converged rollout
            "qp_primal_max": jnp.max(trajs.qp_primal), "qp_dual_max": jnp.max(trajs.qp_dual)}
-    return jnp.stack([weighted[0], -weighted[1], weighted[2]]) + barrier, aux
+    scale = jnp.array([METRIC_SCALE[m] for m in mt.METRICS])
+    return jnp.stack([weighted[0], -weighted[1], weighted[2]]) + scale * barrier, aux
 
 
 def design_loss(robot: Robot, spec: ObjectiveSpec, p, guess, s0: bool = True):
