@@ -18,14 +18,14 @@ run() {  # NAME, then the optimize arguments
   fi
 }
 
-run V2-femur-SMAV --robot dog-v2-femur --metric smav
-run V2-femur-PZR  --robot dog-v2-femur --metric pzr
 run V3-SMAV+ --robot dog-v3 --metric smav --init V3-SMAV+ --fix a2,xi
 run V3-SMAV  --robot dog-v3 --metric smav --init V3-SMAV
 run V3-PQ+   --robot dog-v3 --metric pq   --init V3-PQ+   --fix a2,xi
 run V3-PQ    --robot dog-v3 --metric pq   --init V3-PQ
 run V3-PZR+  --robot dog-v3 --metric pzr  --init V3-PZR+  --fix a2,xi
 run V3-PZR   --robot dog-v3 --metric pzr  --init V3-PZR
+run V2-femur-SMAV --robot dog-v2-femur --metric smav
+run V2-femur-PZR  --robot dog-v2-femur --metric pzr
 
 V3_RUNS="$RUNS/V3-SMAV+ $RUNS/V3-SMAV $RUNS/V3-PQ+ $RUNS/V3-PQ $RUNS/V3-PZR+ $RUNS/V3-PZR"
 "$LEGOPT" table --baseline $V3_RUNS > docs/results/table2.txt

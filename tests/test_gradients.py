@@ -115,3 +115,21 @@ def test_full_horizon_gradient():
     J_rev = np.asarray(jax.jit(jax.jacrev(f))(jnp.asarray(p)))
     assert np.abs(J - J_rev).max() <= 1e-8 * np.abs(J).max()
     check_against_fd(J, jax.jit(f), p)
+
+
+@pytest.mark.slow
+def test_objective_fixed_subset_dog_v3():
+    """The '+' runs' objective (a2 = ξ fixed): the adjoint on the full vector, restricted to the
+    free parameters, equals the forward mode on the free ones, and FD."""
+    robot = get_robot("dog-v3")
+    p = robot.vector(robot.presets["paper:V3-SMAV+"])
+    spec = ObjectiveSpec(metric="pq", steps=40, tasks=("stand",))
+    obj = make_objective(robot, spec, p, ("a2", "xi"))
+    x = p[[robot.names.index(n) for n in obj.free]]
+    assert obj.free == ("a1", "a3", "a4", "a5", "b1", "b2", "b3", "b4")
+    v_r, _, g_r = obj.value_and_grad(x, "reverse")
+    v_f, _, g_f = obj.value_and_grad(x, "forward")
+    v_d, _, g_d = obj.value_and_grad(x, "fd")
+    assert v_r == pytest.approx(v_f, rel=1e-12)
+    assert np.allclose(g_r, g_f, rtol=1e-8, atol=1e-10 * np.abs(g_r).max())
+    assert np.allclose(g_r, g_d, rtol=1e-4, atol=1e-4 * np.abs(g_r).max())

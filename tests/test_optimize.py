@@ -70,6 +70,10 @@ def test_converges_and_rejects_infeasible_trial_points(tmp_path, bowl):
     assert rejected and "cannot close" in rejected[0]["reason"] and all(np.isnan(e["L"]) for e in rejected)
     its = store.iterations()
     assert [i["iter"] for i in its] == list(range(len(its))) and len(its) == res["iterations"] + 1
+    ok = {json.dumps(e["params"]) for e in evals if e["status"] == "ok"}
+    assert all(json.dumps(i["params"]) in ok for i in its)  # every iterate is an accepted point
+    assert all(b["L"] <= a["L"] for a, b in zip(its, its[1:]))  # and L only descends
+    assert res["gtol_met"] or res["message"].startswith("CONVERGENCE: REL")
     for key in ("L", "grad_norm", "params", "smav", "pq", "pzr", "elapsed_s"):
         assert key in its[-1]
     assert json.loads((tmp_path / "run" / "design.json").read_text())["params"]["p1"] == res["final"]["params"]["p1"]
@@ -176,3 +180,37 @@ def test_real_rollout_objective_resume(tmp_path, monkeypatch):
     assert main(["table", str(tmp_path / "a"), "--json"]) == 0
     assert main(["draw", str(tmp_path / "a"), str(tmp_path / "b"), "--out", str(tmp_path / "fig5.png")]) == 0
     assert (tmp_path / "fig5.png").stat().st_size > 10_000
+
+
+def test_refused_starts_leave_no_folder(tmp_path, bowl, capsys):
+    with pytest.raises(lbfgs.OptimizationError, match="initial design is refused: p1 = 0.100 m"):
+        lbfgs.start(tmp_path / "r", V2F, V2F.vector({"p1": 0.1}), SPEC, progress=quiet)
+    assert not (tmp_path / "r").exists()
+    from legopt.optimize import objective
+
+    bowl_make = lbfgs.make_objective
+    lbfgs.make_objective = objective.make_objective  # the real check of fixed names
+    try:
+        assert main(["optimize", "--robot", "dog-v2-femur", "--fix", "a2", "--out", str(tmp_path / "f")]) == 2
+    finally:
+        lbfgs.make_objective = bowl_make
+    assert "cannot fix unknown parameter(s) a2; valid: p1" in capsys.readouterr().err
+    assert not (tmp_path / "f").exists()
+
+
+def test_cli_optimize_table_and_busy_folder(tmp_path, bowl, capsys):
+    run = str(tmp_path / "run")
+    assert main(["optimize", "--robot", "dog-v2-femur", "--init", "initial", "--out", run, "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["status"] == "converged" and out["final"]["params"]["p1"] == pytest.approx(0.17, abs=1e-4)
+    assert main(["optimize", "--out", run, "--resume", "--json"]) == 0  # finished: returns the result
+    assert json.loads(capsys.readouterr().out)["final"] == out["final"]
+    assert main(["table", run]) == 0
+    text = capsys.readouterr().out
+    assert "280.0 → 170.0" in text and "SMAV 221.0 → 100.0" in text and "4 tasks × 508" in text, text
+    assert main(["table", run, "--csv"]) == 0
+    assert capsys.readouterr().out.splitlines()[0] == ",run"
+    with RunStore(run).lock():
+        with pytest.raises(RunError, match="in use by another legopt process"):
+            with RunStore(run).lock():
+                pass

@@ -196,7 +196,7 @@ def _initial_design(args):
     robot = get_robot(args.robot)
     if args.init is None:
         return robot, robot.defaults(), None
-    if Path(args.init).exists():
+    if Path(args.init).is_file():
         return robot, load_design(robot, args.init).p, Path(args.init).stem
     if args.init in robot.presets:
         return robot, robot.vector(robot.presets[args.init]), args.init
@@ -213,7 +213,7 @@ def cmd_optimize(args) -> dict:
     if args.resume:
         return lbfgs.optimize(RunStore.open(args.out), progress)
     robot, p0, init_name = _initial_design(args)
-    fixed = tuple(x for x in (args.fix or "").split(",") if x)
+    fixed = tuple(x.strip() for x in (args.fix or "").split(",") if x.strip())
     tasks = tuple(args.tasks.split(",")) if args.tasks else ObjectiveSpec().tasks
     spec = ObjectiveSpec(metric=args.metric, steps=args.steps, tasks=tasks)
     options = lbfgs.Options(max_iter=args.max_iter, mode=args.mode)
@@ -265,6 +265,60 @@ def cmd_draw(args) -> dict:
         panels.append((Path(r).name, robot, p0, p1))
     draw_legs(panels, args.out, args.leg)
     return {"out": args.out, "runs": list(args.runs)}
+
+
+def _design_file_label(path: str) -> str:
+    """A stride-plot label: the run folder's name for a run's design.json, else the file's stem."""
+    f = Path(path)
+    return f.parent.name if f.name == "design.json" else f.stem
+
+
+def cmd_validate(args) -> dict:
+    from .designs import get_robot, load_design
+    from .sim.evaluate import TASKS
+    from .validate.mujoco_loop import save_npz, stride_plot, validate
+
+    if args.stride_plot:
+        if not args.out:
+            from .errors import DesignError
+
+            raise DesignError("--stride-plot needs --out FIG.png")
+        results = {}
+        for f in args.stride_plot:
+            robot_name = json.loads(Path(f).read_text()).get("robot", args.robot) if Path(f).is_file() else args.robot
+            d = load_design(get_robot(robot_name), f)
+            results[_design_file_label(f)] = validate(d.robot, d.p, "nominal-trot", args.duration)
+        png, csv_path = stride_plot(results, args.out)
+        return {"out": str(png), "csv": str(csv_path),
+                "designs": {k: {"fell": r.fell, "cause": r.cause, "metrics": r.metrics} for k, r in results.items()}}
+    design = _design(args)
+    tasks = TASKS if args.task == "all" else (args.task,)
+    out = {"robot": design.robot.name, "params": design.params, "tasks": {}}
+    for task in tasks:
+        r = validate(design.robot, design.p, task, args.duration, dt=args.dt)
+        out["tasks"][task] = r.to_dict()
+        if args.save:
+            path = Path(args.save)
+            save_npz(r, path if len(tasks) == 1 else path.with_name(f"{path.stem}_{task}{path.suffix or '.npz'}"))
+    return out
+
+
+def print_validate(d):
+    if "out" in d:
+        print(f"wrote {d['out']} and {d['csv']}")
+        for k, r in d["designs"].items():
+            m = r["metrics"]
+            fell = f"  FELL: {r['cause']}" if r["fell"] else ""
+            print(f"  {k:24s} SMAV {m['smav']:8.1f}  PQ {m['pq']:8.1f}  PZR {m['pzr']:6.2f}{fell}")
+        return
+    print(f"{d['robot']} in MuJoCo")
+    print(f"  {'task':16s} {'SMAV':>8s} {'PQ':>8s} {'PZR':>6s} {'dz[mm]':>7s} {'dv[m/s]':>7s} {'rp[°]':>6s} {'loop[mm]':>8s}")
+    for task, r in d["tasks"].items():
+        m, tk = r["metrics"], r["tracking"]
+        dv = tk.get("stride_speed_error_max_m_s")
+        print(f"  {task:16s} {m['smav']:8.1f} {m['pq']:8.1f} {m['pzr']:6.2f} {tk.get('height_error_max_m', float('nan')) * 1e3:7.2f} "
+              f"{'-' if dv is None else f'{dv:.3f}':>7s} {tk.get('roll_pitch_max_deg', float('nan')):6.2f} "
+              f"{tk.get('loop_violation_max_m', float('nan')) * 1e3:8.3f}  {'FELL at %.2f s: %s' % (r['fall_time'], r['cause']) if r['fell'] else 'ok'}")
 
 
 def _add_design_args(p):
@@ -329,6 +383,17 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--leg", default="HL", help="leg to draw (default HL, a hind leg)")
     p.add_argument("--json", action="store_true", help="machine-readable output")
     p.set_defaults(run=cmd_draw, show=lambda d: print(f"wrote {d['out']} ({len(d['runs'])} runs)"))
+    p = sub.add_parser("validate", help="run a design in MuJoCo under the same planner + WBC (sim-to-sim check); "
+                                         "or --stride-plot: the paper's Fig. 6")
+    _add_design_args(p)
+    p.add_argument("--task", default="nominal-trot", help="stand, crouched-trot, nominal-trot, power-trot, or all")
+    p.add_argument("--duration", type=float, default=None, help="simulated seconds (default 508 × 8.3 ms = 4.2 s)")
+    p.add_argument("--dt", type=float, default=0.002, help="MuJoCo time step, s (default 0.002, implicitfast)")
+    p.add_argument("--save", default=None, help="per-step traces (npz); with --task all one file per task")
+    p.add_argument("--stride-plot", nargs="+", default=None, metavar="DESIGN_FILE",
+                   help="design files (a run's design.json too): SMAV/PQ/PZR integrands over one NOMINAL TROT stride")
+    p.add_argument("--out", default=None, help="PNG of the stride plot (a CSV is written beside it)")
+    p.set_defaults(run=cmd_validate, show=print_validate)
     return parser
 
 

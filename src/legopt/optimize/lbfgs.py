@@ -12,9 +12,9 @@ L by gtol·|L0| across a parameter's whole range; at most max_iter iterations.
 
 Trial points the model refuses are *rejected*, never a crash and never a silent NaN: a
 linkage that cannot close (or flips its assembly mode) at the stance pose, a rollout whose
-QP stopped converging, or a non-finite L or ∇L. Such a point gets the value "worse than
-anything accepted" (best accepted f + 1, i.e. + |L0|) and a zero gradient, so the
-Moré–Thuente line search brackets it and backtracks. The barrier on the closed chains'
+QP stopped converging, or a non-finite L or ∇L. Such a point gets the value f(z0) + 1
+(i.e. L0 + |L0|: worse than every iterate, since iterates only descend from z0) and a zero
+gradient, so the Moré–Thuente line search brackets it and backtracks. The barrier on the closed chains'
 condition numbers is part of L (objective.py).
 
 Every evaluation is appended to the run's journal before the optimizer sees it. L-BFGS-B
@@ -26,6 +26,7 @@ exactly where an uninterrupted one does.
 from __future__ import annotations
 
 import dataclasses
+import shutil
 import time
 from dataclasses import dataclass
 
@@ -38,7 +39,7 @@ from ..control.wbc import WBCConfig
 from ..designs import get_robot
 from ..errors import DesignError, InfeasibleDesignError, LegoptError
 from ..model.mjcf import export_design
-from ..sim.evaluate import QP_TOL
+from ..sim.evaluate import qp_converged
 from .objective import MODES, ObjectiveSpec, make_objective
 from .store import RunError, RunStore
 
@@ -90,6 +91,9 @@ def load_config(cfg: dict, where: str = "config.json"):
     unknown = sorted(set(cfg) - known)
     if unknown:
         raise RunError(f"{where}: unknown key(s) {', '.join(unknown)}; valid: {', '.join(sorted(known))}")
+    missing = [k for k in ("robot", "init", "spec") if k not in cfg]
+    if missing:
+        raise RunError(f"{where}: missing key(s) {', '.join(missing)}")
     robot = get_robot(cfg["robot"])
     p0 = robot.vector(cfg["init"]["params"])
     spec_d = dict(cfg["spec"])
@@ -104,7 +108,7 @@ def load_config(cfg: dict, where: str = "config.json"):
 def _rejection(aux: dict, value: float, grad) -> str | None:
     if not (np.isfinite(value) and np.all(np.isfinite(grad))):
         return "non-finite objective or gradient"
-    if not (aux["qp_primal_max"] <= QP_TOL and aux["qp_dual_max"] <= QP_TOL * 1e3):
+    if not qp_converged(aux["qp_primal_max"], aux["qp_dual_max"]):
         return (f"the QP stopped converging in the rollout (primal residual {aux['qp_primal_max']:.2e}, "
                 f"dual {aux['qp_dual_max']:.2e})")
     return None
@@ -166,17 +170,14 @@ class _Journaled:
                 self.progress(f"    rejected trial point: {rec['reason']}")
         self.records.append(rec)
         self.memo[key] = rec
-        if self.scale is None:
-            self.scale = max(abs(rec["L"]), 1e-12) if np.isfinite(rec["L"]) else 1.0
+        if self.scale is None:  # floor of 1 in the metric's units keeps ftol/gtol meaningful if L0 ≈ 0
+            self.scale = max(abs(rec["L"]), 1.0) if np.isfinite(rec["L"]) else 1.0
         return rec
-
-    def best(self) -> float:
-        return min((r["L"] for r in self.records if r["status"] == "ok"), default=0.0) / self.scale
 
     def __call__(self, z):
         rec = self.record(z)
-        if rec["status"] != "ok":
-            return self.best() + 1.0, np.zeros(len(z))
+        if rec["status"] != "ok":  # worse than every iterate: they only descend from f(z0)
+            return self.records[0]["L"] / self.scale + 1.0, np.zeros(len(z))
         return rec["L"] / self.scale, np.asarray(rec["grad"]) * self.span / self.scale
 
     def elapsed(self) -> float:
@@ -189,13 +190,18 @@ def _summary(rec: dict) -> dict:
             **{k: aux.get(k) for k in ("smav", "pq", "pzr", "barrier", "cond_max")}}
 
 
+def projected_gradient(z, gz):
+    """SciPy's projected gradient on the box [0, 1]: each component clipped by the distance to its bound."""
+    return np.where(gz < 0, np.maximum(z - 1.0, gz), np.minimum(z, gz))
+
+
 def _iteration_record(k: int, fun: _Journaled, rec: dict) -> dict:
     z = np.asarray(rec["z"])
     g = np.asarray(rec["grad"])
     gz = g * fun.span / fun.scale
-    pg = np.where(((z <= 0) & (gz > 0)) | ((z >= 1) & (gz < 0)), 0.0, gz)  # projected on the box
-    return {"iter": k, **_summary(rec), "grad_norm": float(np.linalg.norm(g)),
-            "projected_grad_scaled_inf": float(np.abs(pg).max(initial=0.0)),
+    return {"iter": k, **_summary(rec), "grad_norm": float(np.linalg.norm(g)),  # physical units (m, rad)
+            "grad_norm_scaled": float(np.linalg.norm(gz)),
+            "projected_grad_scaled_inf": float(np.abs(projected_gradient(z, gz)).max(initial=0.0)),
             "evaluations": len(fun.records), "rejected": sum(r["status"] != "ok" for r in fun.records),
             "elapsed_s": fun.elapsed()}
 
@@ -211,8 +217,14 @@ def optimize(store: RunStore, progress=print) -> dict:
     if store.result is not None:
         progress(f"{store.path}: already finished ({store.result['status']})")
         return store.result
+    with store.lock():
+        return _optimize(store, progress)
+
+
+def _optimize(store: RunStore, progress) -> dict:
     robot, p0, spec, fixed, options = load_config(store.config, str(store.path / "config.json"))
     obj = make_objective(robot, spec, p0, fixed)
+    store.repair()  # a kill may have torn the last journal line
     fun = _Journaled(obj, options.mode, store, progress)
     logged = store.iterations()
     if fun.journal:
@@ -233,20 +245,32 @@ def optimize(store: RunStore, progress=print) -> dict:
 
     log(first)
 
+    last_iterate = [z0]
+
     def callback(intermediate_result):
         iteration[0] += 1
-        log(fun.record(intermediate_result.x))
+        last_iterate[0] = np.array(intermediate_result.x)
+        log(fun.record(last_iterate[0]))
 
     res = minimize(fun, z0, jac=True, method="L-BFGS-B", bounds=[(0.0, 1.0)] * len(z0), callback=callback,
                    options={"maxiter": options.max_iter, "ftol": options.ftol, "gtol": options.gtol,
                             "maxcor": options.maxcor, "maxls": options.maxls})
+    if fun.replayed < len(fun.journal):
+        raise RunError(f"{store.path}: the optimizer finished after {fun.replayed} of the journal's "
+                       f"{len(fun.journal)} evaluations: the journal belongs to a different run")
     final = fun.record(res.x)
+    if final["status"] != "ok":  # never report a refused point: fall back to the last accepted iterate
+        final = fun.record(last_iterate[0])
+    gz = np.asarray(final["grad"]) * fun.span / fun.scale
+    pg = float(np.abs(projected_gradient(np.asarray(final["z"]), gz)).max(initial=0.0))
     status = "converged" if res.success else ("max_iter" if res.nit >= options.max_iter else "stopped")
     result = {
         "status": status, "success": bool(res.success), "message": str(res.message),
         "iterations": int(res.nit), "evaluations": len(fun.records),
         "rejected": sum(r["status"] != "ok" for r in fun.records), "elapsed_s": fun.elapsed(),
+        "projected_grad_scaled_inf": pg, "gtol_met": pg <= options.gtol,
         "robot": robot.name, "metric": spec.metric, "free": list(obj.free), "fixed": sorted(fixed),
+        "steps": spec.steps, "tasks": list(spec.tasks),
         "initial": _summary(first), "final": _summary(final),
     }
     p = np.array([final["params"][n] for n in robot.names])
@@ -258,10 +282,17 @@ def optimize(store: RunStore, progress=print) -> dict:
 
 def start(out, robot, p0, spec: ObjectiveSpec, fixed=(), options: Options = Options(), init_name=None,
           progress=print) -> dict:
-    """Create the run folder `out` (checking the initial design first) and optimize."""
+    """Create the run folder `out` and optimize. Everything that can refuse the run — bounds, an
+    unknown fixed parameter, a linkage that cannot close, an initial rollout whose QP fails — does
+    so before an iteration, and leaves no folder behind."""
     from ..sim.initial_state import solve_initial_state
 
     robot.check_bounds(p0)
-    solve_initial_state(robot, p0)  # a design that cannot close: a clear error before any folder or iteration
+    make_objective(robot, spec, p0, fixed)  # names every unknown fixed parameter
+    solve_initial_state(robot, p0)  # a design that cannot close: a clear error before any folder
     store = RunStore.create(out, run_config(robot, p0, spec, fixed, options, init_name))
-    return optimize(store, progress)
+    try:
+        return optimize(store, progress)
+    except OptimizationError:
+        shutil.rmtree(store.path)  # it holds only the refused initial evaluation
+        raise

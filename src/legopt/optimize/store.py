@@ -16,8 +16,10 @@ through the (deterministic) optimizer and continues from where it stopped.
 
 from __future__ import annotations
 
+import fcntl
 import json
 import os
+from contextlib import contextmanager
 from pathlib import Path
 
 from ..errors import LegoptError
@@ -32,7 +34,7 @@ class RunError(LegoptError):
 
 
 def _read_jsonl(path: Path) -> list[dict]:
-    """Records of a JSON-lines file; a torn last line (killed mid-write) is dropped from the file."""
+    """Records of a JSON-lines file, ignoring a torn last line (a kill mid-write)."""
     if not path.exists():
         return []
     lines = path.read_text().splitlines()
@@ -43,8 +45,20 @@ def _read_jsonl(path: Path) -> list[dict]:
         except json.JSONDecodeError:
             if i != len(lines) - 1:
                 raise RunError(f"{path}: line {i + 1} is not JSON (the file is corrupted)") from None
-            path.write_text("".join(json.dumps(r) + "\n" for r in out))  # keep the valid records only
     return out
+
+
+def _repair_jsonl(path: Path) -> None:
+    """Rewrite `path` with its complete records only, each ending in a newline (atomic)."""
+    if not path.exists():
+        return
+    text = path.read_text()
+    records = _read_jsonl(path)
+    fixed = "".join(json.dumps(r) + "\n" for r in records)
+    if fixed != text:
+        tmp = path.with_suffix(path.suffix + ".tmp")
+        tmp.write_text(fixed)
+        tmp.replace(path)
 
 
 class RunStore:
@@ -96,6 +110,21 @@ class RunStore:
         return json.loads(f.read_text()) if f.exists() else None
 
     # -- writing ------------------------------------------------------------------------
+    @contextmanager
+    def lock(self):
+        """Exclusive use of the folder: two processes must never append to one journal."""
+        with open(self.path / ".lock", "w") as f:
+            try:
+                fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except BlockingIOError:
+                raise RunError(f"run folder {self.path} is in use by another legopt process") from None
+            yield
+
+    def repair(self) -> None:
+        """Drop a torn last line from the journal and the iteration log (only the run's owner calls this)."""
+        _repair_jsonl(self.path / EVALS)
+        _repair_jsonl(self.path / ITERS)
+
     def _append(self, name: str, record: dict) -> None:
         with open(self.path / name, "a") as f:
             f.write(json.dumps(record) + "\n")

@@ -1,5 +1,6 @@
 """Table II from run folders: initial → optimized parameters, iterations, and the weighted
-SMAV / PQ / PZR (four tasks, Table I weights) of each optimum."""
+SMAV / PQ / PZR of each optimum over the run's own tasks and horizon (shown in the table;
+Table II proper is four tasks × 508 steps with the weights of Table I)."""
 
 from __future__ import annotations
 
@@ -21,7 +22,7 @@ def run_column(path) -> dict:
         raise RunError(f"{path}: the run has not finished (no result.json); resume it with --resume")
     units = {p.name: p.unit for p in robot.parameters}
     return {"name": Path(path).name, "robot": robot.name, "metric": spec.metric, "fixed": sorted(fixed),
-            "steps": spec.steps, "status": res["status"], "iterations": res["iterations"],
+            "steps": spec.steps, "tasks": len(spec.tasks), "status": res["status"], "iterations": res["iterations"],
             "units": units, "initial": res["initial"], "final": res["final"]}
 
 
@@ -35,7 +36,8 @@ def baseline_column(steps: int = 508) -> dict:
     w = evaluate(robot, p, steps=steps)["weighted"]
     params = {n: float(v) for n, v in zip(robot.names, p)}
     summary = {"params": params, **w}
-    return {"name": "Dog V2", "robot": robot.name, "metric": None, "fixed": [], "steps": steps, "status": "baseline",
+    return {"name": "Dog V2", "robot": robot.name, "metric": None, "fixed": [], "steps": steps, "tasks": 4,
+            "status": "baseline",
             "iterations": None, "units": {q.name: q.unit for q in robot.parameters}, "initial": summary, "final": summary}
 
 
@@ -61,6 +63,10 @@ def rows(columns) -> list[list[str]]:
         out.append(row)
     out.append(["iterations", *["" if c["iterations"] is None else str(c["iterations"]) for c in columns]])
     out.append(["status", *[c["status"] for c in columns]])
+    out.append(["horizon", *[f"{c['tasks']} tasks × {c['steps']}" for c in columns]])
+    out.append(["own metric", *["" if c["metric"] is None else
+                                f"{c['metric'].upper()} {c['initial'][c['metric']]:.1f} → {c['final'][c['metric']]:.1f}"
+                                for c in columns]])
     for key, label in METRIC_ROWS:
         out.append([label, *[f"{c['final'][key]:.1f}" if key != "pzr" else f"{c['final'][key]:.2f}" for c in columns]])
     return out

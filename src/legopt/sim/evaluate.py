@@ -65,13 +65,19 @@ def stance_drift(traj: Trajectory):
     return worst
 
 
-QP_TOL = 1e-6
+QP_TOL = 1e-6  # primal residual of a converged QP; the dual residual may be 1e3 × larger (it carries the barrier's κ)
+
+
+def qp_converged(primal, dual, tol: float = QP_TOL):
+    """Elementwise: finite residuals below the convergence thresholds."""
+    primal, dual = np.asarray(primal), np.asarray(dual)
+    return np.isfinite(primal) & np.isfinite(dual) & (primal <= tol) & (dual <= tol * 1e3)
 
 
 def qp_failure(traj: Trajectory, tol: float = QP_TOL):
     """The first step whose QP did not converge (primal or dual residual above tol, or not finite), else None."""
     pr, du = np.asarray(traj.qp_primal), np.asarray(traj.qp_dual)
-    bad = ~(np.isfinite(pr) & np.isfinite(du) & (pr <= tol) & (du <= tol * 1e3))
+    bad = ~qp_converged(pr, du, tol)
     if not bad.any():
         return None
     k = int(np.argmax(bad))
