@@ -1,0 +1,214 @@
+"""MuJoCo closed-loop validation (issue 6): our planner + WBC drive the exported MJCF in MuJoCo."""
+
+import json
+
+import numpy as np
+import pytest
+
+from legopt import metrics as mt
+from legopt.designs import get_robot
+from legopt.model.tree import total_mass
+from legopt.sim.evaluate import evaluate
+from legopt.sim.rollout import H
+from legopt.validate.mujoco_loop import (
+    ValidationError,
+    ValidationResult,
+    _substeps,
+    save_npz,
+    stride_integrands,
+    stride_plot,
+    validate,
+)
+
+CI_DURATION = 1.0  # s: the 0.5 s settle, then the first swing of each diagonal
+HEIGHT_TOL = 0.05  # m, issue 6
+LOOP_TOL = 2e-3  # m, issue 6
+TORQUE_LIMIT = 60.0
+# Table II initial V3 designs: exact-parallelogram pantographs (b1 = b3, b2 = b4) that go flat in
+# every hind swing (κ of the passive-joint Jacobian 10³–10⁴). Measured (4.2 s, dt 2 ms,
+# implicitfast): in MuJoCo the HL pantograph leaves the parallelogram branch there at t ≈ 2.06 s
+# (K + P, zero on the branch, grows to 0.5–1.5 rad) and the robot falls at 2.3–2.6 s; our
+# simulator's loop projection keeps the branch. See the module doc of validate.mujoco_loop.
+INITIAL_V3_FALL = "pantograph change point in hind swing: MuJoCo leaves the parallelogram branch (measured falls at 2.3–2.6 s)"
+
+
+def _design(robot_name, preset):
+    robot = get_robot(robot_name)
+    return robot, (robot.defaults() if preset is None else robot.vector(robot.presets[preset]))
+
+
+CI_DESIGNS = [("dog-v2", None), ("dog-v3", "paper:V3-SMAV")]  # the V2 baseline; a well-conditioned V3
+
+
+@pytest.fixture(scope="module")
+def ci_runs():
+    return {d: validate(*_design(*d), duration=CI_DURATION) for d in CI_DESIGNS}
+
+
+def _check_trot(res: ValidationResult, robot):
+    assert not res.fell, res.cause
+    tk = res.tracking
+    assert tk["height_error_max_m"] <= HEIGHT_TOL
+    assert tk["loop_violation_max_m"] <= LOOP_TOL
+    tau = res.traces["tau"]
+    assert np.isfinite(tau).all() and np.abs(tau).max() <= TORQUE_LIMIT
+    assert np.isfinite(res.traces["qpos"]).all()
+    assert tk["roll_pitch_max_deg"] < 30.0
+
+
+@pytest.mark.parametrize("design", CI_DESIGNS, ids=lambda d: d[1] or d[0])
+def test_trots_in_mujoco_without_falling(ci_runs, design):
+    res = ci_runs[design]
+    robot, p = _design(*design)
+    _check_trot(res, robot)
+    tr = res.traces
+    assert len(tr["t"]) == round(CI_DURATION / H)
+    late = tr["t"] >= 0.5
+    assert (tr["contact"][late] < 0.5).any(axis=0).all(), "every foot swung after the settle"
+    # measured (1 s): height error 0.4 mm, loops 0.08 mm, roll/pitch 0.07°
+    assert res.tracking["height_error_max_m"] < 5e-3
+    # MuJoCo's measured contact forces carry the weight (mean over the run, world z)
+    weight = float(total_mass(robot.build(p))) * 9.81
+    assert tr["grf"][..., 2].sum(axis=1).mean() == pytest.approx(weight, rel=0.03)
+    assert res.tracking["time_offset_max_s"] <= res.dt / 2 + 1e-9
+
+
+@pytest.mark.parametrize("design", CI_DESIGNS, ids=lambda d: d[1] or d[0])
+def test_metrics_close_to_our_simulator(ci_runs, design):
+    """Same controller, same horizon: MuJoCo's metrics near ours. Measured ratios (1 s): SMAV
+    1.02 / 0.99, PQ 1.15 / 1.20, PZR 1.13 / 1.13 (Dog V2 / paper:V3-SMAV); PQ, a difference of
+    squares of joint powers, picks up most of the soft-contact vibration."""
+    res = ci_runs[design]
+    robot, p = _design(*design)
+    ours = evaluate(robot, p, steps=len(res.traces["t"]), tasks=("nominal-trot",))["tasks"]["nominal-trot"]["metrics"]
+    for k, (lo, hi) in {"smav": (0.9, 1.1), "pq": (0.5, 2.0), "pzr": (0.8, 1.25)}.items():
+        assert np.isfinite(res.metrics[k])
+        assert lo <= res.metrics[k] / ours[k] <= hi, (k, res.metrics[k], ours[k])
+
+
+def test_metrics_are_metrics_py_of_the_traces(ci_runs):
+    res = ci_runs[CI_DESIGNS[0]]
+    topo = get_robot("dog-v2").topology
+    ref = mt.all_metrics(res.traces["qvel"], res.traces["tau"], topo.actuated_dofs)
+    assert {k: float(v) for k, v in ref.items()} == pytest.approx(res.metrics, rel=1e-12)
+
+
+def test_a_fall_is_reported_not_raised():
+    robot, p = _design("dog-v2", None)
+    kick = np.zeros(robot.topology.nv)
+    kick[3] = 8.0  # rad/s roll rate at t = 0
+    res = validate(robot, p, duration=CI_DURATION, qvel_offset=kick)
+    assert res.fell and 0.0 < res.fall_time < CI_DURATION
+    assert "at t =" in res.cause
+    n = len(res.traces["t"])
+    assert 0 < n < round(CI_DURATION / H) and res.simulated == pytest.approx(n * H)
+    assert all(len(v) == n for k, v in res.traces.items() if k not in ("tau_limit", "foot_radius"))
+    assert set(res.metrics) == {"smav", "pq", "pzr"} and all(np.isfinite(list(res.metrics.values())))
+    json.dumps(res.to_dict())  # the summary is JSON-ready
+
+
+def test_substeps_hold_the_control_period():
+    dt = 0.002
+    n = [_substeps(k, dt) for k in range(508)]
+    assert set(n) == {4, 5} and sum(n) == round(508 * H / dt)
+    t_mj = np.cumsum([0] + n[:-1]) * dt
+    assert np.abs(t_mj - np.arange(508) * H).max() <= dt / 2 + 1e-12
+    assert set(_substeps(k, H / 4) for k in range(100)) == {4}
+
+
+def test_bad_settings_are_user_errors():
+    robot, p = _design("dog-v2", None)
+    with pytest.raises(ValidationError, match="integrator"):
+        validate(robot, p, duration=0.1, integrator="leapfrog")
+    with pytest.raises(ValidationError, match="task"):
+        validate(robot, p, duration=0.1, task="moonwalk")
+
+
+def _fake_result(rng, seconds=3.0):
+    """A result with random traces on the controller's time grid (no simulation)."""
+    topo = get_robot("dog-v2").topology
+    n = round(seconds / H)
+    tr = {"t": np.arange(n) * H, "qvel": rng.normal(size=(n, topo.nv)), "tau": rng.normal(size=(n, topo.nu_act)) * 20}
+    return ValidationResult("dog-v2", {"p1": 0.28}, "nominal-trot", 0.002, "implicitfast", n * H, n * H,
+                            False, None, None, {}, {}, 0.0, tr)
+
+
+def test_stride_integrands_are_the_metric_integrands(rng):
+    res = _fake_result(rng)
+    s = stride_integrands(res)
+    topo = get_robot("dog-v2").topology
+    i = int(round(s["t"][0] / H))
+    j = i + len(s["t"])
+    assert abs(s["phase"][0]) <= 0.5 * H / (4.24 / 6) and s["phase"][-1] < 1.0  # samples on the h grid
+    assert s["t"][0] >= 1.5 - H  # after the velocity ramp (on the gait grid, to a step)
+    # prepending a dummy step (metrics.py skips k = 0), the integrands' mean is the metric
+    u, tau = res.traces["qvel"][i - 1 : j], res.traces["tau"][i - 1 : j]
+    for k in ("smav", "pq", "pzr"):
+        ref = float(mt.all_metrics(u, tau, topo.actuated_dofs)[k]) * len(tau) / (len(tau) - 1)
+        assert s[k].mean() == pytest.approx(ref, rel=1e-12)
+    with pytest.raises(ValidationError, match="no whole stride"):
+        stride_integrands(_fake_result(rng, seconds=1.8))
+
+
+def test_stride_plot_writes_png_and_csv(rng, tmp_path):
+    png, csv_path = stride_plot({"A": _fake_result(rng), "B": _fake_result(rng)}, tmp_path / "fig6.png")
+    assert png.stat().st_size > 10_000
+    rows = csv_path.read_text().splitlines()
+    assert rows[0] == "label,phase,t,smav,pq,pzr"
+    assert {r.split(",")[0] for r in rows[1:]} == {"A", "B"}
+
+
+def test_save_npz_round_trips(ci_runs, tmp_path):
+    res = ci_runs[CI_DESIGNS[1]]
+    path = save_npz(res, tmp_path / "run.npz")
+    with np.load(path) as z:
+        for k in ("t", "qpos", "qvel", "tau", "contact", "grf", "base_ref", "loop_violation"):
+            assert np.array_equal(z[k], res.traces[k])
+        assert json.loads(str(z["summary"]))["fell"] is False
+
+
+V3_INITIAL = ["V3-SMAV+", "V3-SMAV", "V3-PQ", "V3-PZR+"]
+V3_PAPER = ["paper:V3-SMAV+", "paper:V3-SMAV", "paper:V3-PQ+", "paper:V3-PZR+", "paper:V3-PZR"]
+# Measured: trots 4.2 s without falling, but the loops open by up to 4.5 mm (violent hind-swing
+# torques at 0.6–2.1 s; our own simulator diverges on this design at 0.7 s).
+PAPER_PQ_LOOPS = "paper:V3-PQ: loop gaps up to 4.5 mm in hind swings (our simulator diverges on it at 0.7 s)"
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    "design",
+    [("dog-v2", None)]
+    + [pytest.param(("dog-v3", d), marks=pytest.mark.xfail(reason=INITIAL_V3_FALL, strict=False)) for d in V3_INITIAL]
+    + [("dog-v3", d) for d in V3_PAPER]
+    + [pytest.param(("dog-v3", "paper:V3-PQ"), marks=pytest.mark.xfail(reason=PAPER_PQ_LOOPS, strict=False))],
+    ids=lambda d: d[1] or d[0],
+)
+def test_full_nominal_trot_in_mujoco(design):
+    """The whole 508-step NOMINAL TROT (4.2 s) in MuJoCo without falling."""
+    robot, p = _design(*design)
+    res = validate(robot, p)
+    tk = res.tracking
+    print(f"{robot.name} {design[1] or 'defaults'}: fell={res.fell} ({res.cause}); height err {tk['height_error_max_m']:.4f} m, "
+          f"speed err {tk.get('stride_speed_error_max_m_s', float('nan')):.4f} m/s, loop gap {tk['loop_violation_max_m'] * 1e3:.3f} mm, "
+          f"metrics {res.metrics}, wall {res.wall_time_s / max(res.simulated, 1e-9):.2f} s per simulated s")
+    _check_trot(res, robot)
+    assert res.tracking["stride_speed_error_max_m_s"] < 0.04  # 10 % of 0.4 m/s
+
+
+def test_cli_validate_and_stride_plot(tmp_path, capsys):
+    from legopt.cli import main
+
+    assert main(["validate", "--robot", "dog-v2", "--duration", "0.3", "--save", str(tmp_path / "v2.npz"), "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    r = d["tasks"]["nominal-trot"]
+    assert not r["fell"] and set(r["metrics"]) == {"smav", "pq", "pzr"} and (tmp_path / "v2.npz").exists()
+    v3 = get_robot("dog-v3")
+    files = []
+    for name, robot, p in (("v2", "dog-v2", {}), ("paper_smav", "dog-v3", v3.presets["paper:V3-SMAV"])):
+        f = tmp_path / f"{name}.json"
+        f.write_text(json.dumps({"robot": robot, "params": p}))
+        files.append(str(f))
+    out = tmp_path / "fig6.png"
+    assert main(["validate", "--stride-plot", *files, "--duration", "2.7", "--out", str(out)]) == 0
+    assert out.stat().st_size > 10_000 and out.with_suffix(".csv").exists()
+    assert "paper_smav" in capsys.readouterr().out
