@@ -214,3 +214,19 @@ def test_cli_optimize_table_and_busy_folder(tmp_path, bowl, capsys):
         with pytest.raises(RunError, match="in use by another legopt process"):
             with RunStore(run).lock():
                 pass
+
+
+def test_restart_from_a_better_discarded_trial_point(tmp_path, bowl, monkeypatch):
+    """A gradient spike at the start (as at a near-singular linkage) makes every Armijo test fail;
+    the better trial points the line search saw are not lost: L-BFGS-B restarts from the best."""
+    real = Bowl.value_and_grad
+
+    def spiky(self, x, mode):
+        L, aux, g = real(self, x, mode)
+        return L, aux, (g * 1e6 if abs(float(x[0]) - 0.28) < 1e-9 else g)
+
+    monkeypatch.setattr(Bowl, "value_and_grad", spiky)
+    res = lbfgs.start(tmp_path / "run", V2F, V2F.defaults(), SPEC, progress=quiet)
+    assert res["restarts"] >= 1 and res["final"]["params"]["p1"] == pytest.approx(0.17, abs=1e-4)
+    its = RunStore(tmp_path / "run").iterations()
+    assert all(b["L"] <= a["L"] for a, b in zip(its, its[1:])) and len(its) == res["iterations"] + 1

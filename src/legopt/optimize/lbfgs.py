@@ -17,6 +17,13 @@ QP stopped converging, or a non-finite L or ∇L. Such a point gets the value f(
 gradient, so the Moré–Thuente line search brackets it and backtracks. The barrier on the closed chains'
 condition numbers is part of L (objective.py).
 
+When L-BFGS-B stops while a trial point it discarded is better by more than ftol — its
+Armijo test compares with the slope at the iterate, which a chain passing near a dead point
+makes huge (measured: the Table II initial designs, whose exact-parallelogram pantographs go
+flat mid-swing, have |∇L| ~ 10⁷ and a 17 %-better point 0.17 away was refused) — it is
+restarted from that point with a fresh memory, at most max_restarts times; the restart point
+is logged as the next iteration.
+
 Every evaluation is appended to the run's journal before the optimizer sees it. L-BFGS-B
 is deterministic, so `--resume` re-runs it from x0 answering from the journal (each trial
 point must match the recorded one bit for bit) and then continues live: the resumed run ends
@@ -55,6 +62,7 @@ class Options:
     gtol: float = 1e-5  # projected gradient of L/|L0| per whole parameter range
     maxcor: int = 10  # L-BFGS memory pairs
     maxls: int = 20  # evaluations per line search
+    max_restarts: int = 3  # restarts from a better point a line search discarded (see optimize)
     mode: str = "reverse"  # gradient mode (the adjoint: one backward sweep for any n_p)
 
     def __post_init__(self):
@@ -252,21 +260,36 @@ def _optimize(store: RunStore, progress) -> dict:
         last_iterate[0] = np.array(intermediate_result.x)
         log(fun.record(last_iterate[0]))
 
-    res = minimize(fun, z0, jac=True, method="L-BFGS-B", bounds=[(0.0, 1.0)] * len(z0), callback=callback,
-                   options={"maxiter": options.max_iter, "ftol": options.ftol, "gtol": options.gtol,
-                            "maxcor": options.maxcor, "maxls": options.maxls})
+    z_start, restarts = z0, 0
+    while True:
+        res = minimize(fun, z_start, jac=True, method="L-BFGS-B", bounds=[(0.0, 1.0)] * len(z0), callback=callback,
+                       options={"maxiter": options.max_iter - iteration[0], "ftol": options.ftol,
+                                "gtol": options.gtol, "maxcor": options.maxcor, "maxls": options.maxls})
+        final = fun.record(res.x)
+        if final["status"] != "ok":  # never report a refused point: fall back to the last accepted iterate
+            final = fun.record(last_iterate[0])
+        best = min((r for r in fun.records if r["status"] == "ok"), key=lambda r: r["L"])
+        gain = (final["L"] - best["L"]) / max(abs(final["L"]), abs(best["L"]), fun.scale)
+        if gain <= options.ftol or restarts >= options.max_restarts or iteration[0] >= options.max_iter:
+            break
+        # A line search discarded a clearly better trial point (its Armijo test used a slope made huge
+        # by a near-singular chain): restart L-BFGS-B there, with a fresh memory, as the next iterate.
+        restarts += 1
+        progress(f"    restart {restarts} from evaluation {best['n']} (L {best['L']:.6g}; L-BFGS-B ended at "
+                 f"{final['L']:.6g}: {res.message})")
+        z_start = np.asarray(best["z"])
+        iteration[0] += 1
+        last_iterate[0] = z_start
+        log(best)
     if fun.replayed < len(fun.journal):
         raise RunError(f"{store.path}: the optimizer finished after {fun.replayed} of the journal's "
                        f"{len(fun.journal)} evaluations: the journal belongs to a different run")
-    final = fun.record(res.x)
-    if final["status"] != "ok":  # never report a refused point: fall back to the last accepted iterate
-        final = fun.record(last_iterate[0])
     gz = np.asarray(final["grad"]) * fun.span / fun.scale
     pg = float(np.abs(projected_gradient(np.asarray(final["z"]), gz)).max(initial=0.0))
-    status = "converged" if res.success else ("max_iter" if res.nit >= options.max_iter else "stopped")
+    status = "converged" if res.success else ("max_iter" if iteration[0] >= options.max_iter else "stopped")
     result = {
         "status": status, "success": bool(res.success), "message": str(res.message),
-        "iterations": int(res.nit), "evaluations": len(fun.records),
+        "iterations": iteration[0], "restarts": restarts, "evaluations": len(fun.records),
         "rejected": sum(r["status"] != "ok" for r in fun.records), "elapsed_s": fun.elapsed(),
         "projected_grad_scaled_inf": pg, "gtol_met": pg <= options.gtol,
         "robot": robot.name, "metric": spec.metric, "free": list(obj.free), "fixed": sorted(fixed),
@@ -275,7 +298,7 @@ def _optimize(store: RunStore, progress) -> dict:
     }
     p = np.array([final["params"][n] for n in robot.names])
     store.write_result(result, {"robot": robot.name, "params": final["params"]}, export_design(robot, p))
-    progress(f"{store.path}: {status} after {res.nit} iterations, {len(fun.records)} evaluations "
+    progress(f"{store.path}: {status} after {iteration[0]} iterations, {len(fun.records)} evaluations "
              f"({result['rejected']} rejected): L {first['L']:.6g} → {final['L']:.6g}")
     return result
 

@@ -62,7 +62,7 @@ def draw_legs(panels, path, leg: str = "HL") -> None:
         ax.set_xlabel("x (m)")
         ax.grid(alpha=0.3)
     axes[0][0].set_ylabel("z below hip (m)")
-    axes[0][0].legend(loc="upper right", fontsize=8)
+    axes[0][0].legend(loc="lower right", fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=130)
     plt.close(fig)
