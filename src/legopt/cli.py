@@ -288,9 +288,21 @@ def cmd_validate(args) -> dict:
             robot_name = json.loads(Path(f).read_text()).get("robot", args.robot) if Path(f).is_file() else args.robot
             d = load_design(get_robot(robot_name), f)
             results[_design_file_label(f)] = validate(d.robot, d.p, "nominal-trot", args.duration)
-        png, csv_path = stride_plot(results, args.out)
-        return {"out": str(png), "csv": str(csv_path),
-                "designs": {k: {"fell": r.fell, "cause": r.cause, "metrics": r.metrics} for k, r in results.items()}}
+        from .validate.mujoco_loop import ValidationError, stride_integrands
+
+        plotted, skipped = {}, {}
+        for k, r in results.items():  # a design that fell before a whole stride is reported, not plotted
+            try:
+                stride_integrands(r)
+                plotted[k] = r
+            except ValidationError as e:
+                skipped[k] = str(e)
+        if not plotted:
+            raise ValidationError("no design completed a whole NOMINAL TROT stride: " + "; ".join(skipped.values()))
+        png, csv_path = stride_plot(plotted, args.out)
+        return {"out": str(png), "csv": str(csv_path), "skipped": skipped,
+                "designs": {k: {"fell": r.fell, "fall_time": r.fall_time, "cause": r.cause, "metrics": r.metrics}
+                            for k, r in results.items()}}
     design = _design(args)
     tasks = TASKS if args.task == "all" else (args.task,)
     out = {"robot": design.robot.name, "params": design.params, "tasks": {}}
@@ -308,7 +320,8 @@ def print_validate(d):
         print(f"wrote {d['out']} and {d['csv']}")
         for k, r in d["designs"].items():
             m = r["metrics"]
-            fell = f"  FELL: {r['cause']}" if r["fell"] else ""
+            fell = f"  FELL at {r['fall_time']:.2f} s: {r['cause']}" if r["fell"] else ""
+            fell += "  (not plotted: no whole stride)" if k in d["skipped"] else ""
             print(f"  {k:24s} SMAV {m['smav']:8.1f}  PQ {m['pq']:8.1f}  PZR {m['pzr']:6.2f}{fell}")
         return
     print(f"{d['robot']} in MuJoCo")
