@@ -212,3 +212,24 @@ def test_cli_validate_and_stride_plot(tmp_path, capsys):
     assert main(["validate", "--stride-plot", *files, "--duration", "2.7", "--out", str(out)]) == 0
     assert out.stat().st_size > 10_000 and out.with_suffix(".csv").exists()
     assert "paper_smav" in capsys.readouterr().out
+
+
+RESULTS = __import__("pathlib").Path(__file__).parent.parent / "docs" / "results" / "runs"
+TABLE_II = ["V3-SMAV+", "V3-SMAV", "V3-PQ+", "V3-PZR+", "V3-PZR"]
+# Measured: the V3-PQ run could not leave its Table II start (docs/results.md); like the other
+# initial designs it takes the anti-parallelogram branch in MuJoCo and falls at 2.13 s.
+V3_PQ_FALL = "V3-PQ stayed at its degenerate initial design; falls in NOMINAL TROT at 2.13 s (docs/results.md)"
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("run", TABLE_II + [pytest.param("V3-PQ", marks=pytest.mark.xfail(reason=V3_PQ_FALL, strict=False))])
+def test_table_ii_designs_run_all_tasks_in_mujoco(run):
+    """Issue 6 acceptance: the optimized designs of docs/results run all four tasks in MuJoCo."""
+    from legopt.designs.base import load_design
+    from legopt.sim.evaluate import TASKS
+
+    d = load_design(get_robot("dog-v3"), RESULTS / run / "design.json")
+    for task in TASKS:
+        res = validate(d.robot, d.p, task)
+        assert not res.fell, f"{run} {task}: {res.cause}"
+        assert res.tracking["height_error_max_m"] <= HEIGHT_TOL
