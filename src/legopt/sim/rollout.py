@@ -79,6 +79,23 @@ def project_loops(topo, geom, q):
     return q.at[7:].add(-J.T @ jnp.linalg.solve(J @ J.T, f))
 
 
+def hip_offsets(topo, geom):
+    """(4, 3) hip (HAA) joint positions in the base frame, per foot FL, FR, HL, HR (Raibert footholds)."""
+    hip_bodies = jnp.array([topo.ancestors(topo.site_bodies[s])[-2] for s in topo.feet])
+    return joint_positions(geom)[hip_bodies]
+
+
+def control_step(topo, geom, wbc: WBCConfig, gait: pl.GaitConfig, spec: pl.TaskSpec, hip_offset, base0, q, u, t, ps):
+    """Planner then WBC at the measured state (q, u), time t: (dynamics, targets, WBC output, planner state).
+
+    The one controller step shared by our simulator and the MuJoCo validation loop."""
+    D = dyn.dynamics(topo, geom, q, u)
+    R = sp.quat_to_rot(q[3:7])
+    hips = q[:3] + hip_offset @ R.T
+    ps, tg = pl.plan(ps, t, spec, gait, q[:3], u[:3], hips, D.feet_pos, base0)
+    return D, tg, control(topo, geom, wbc, q, u, D, R, tg), ps
+
+
 def simulate(robot: Robot, p, guess, task: TaskParams, steps: int = N, wbc: WBCConfig = WBCConfig(),
              gait: pl.GaitConfig = pl.GaitConfig(), h: float = H, x0=None) -> Trajectory:
     """Roll out `task` from the stance state x0(p) (or from the given base-and-hinge q0 `x0`)."""
@@ -88,19 +105,14 @@ def simulate(robot: Robot, p, guess, task: TaskParams, steps: int = N, wbc: WBCC
     q0, u0 = initial_state(robot, p, guess)
     if x0 is not None:
         q0 = x0
-    hip_bodies = jnp.array([topo.ancestors(topo.site_bodies[s])[-2] for s in topo.feet])
-    hip_offset = joint_positions(geom)[hip_bodies]  # hips in the base frame
+    hip_offset = hip_offsets(topo, geom)
     feet0 = dyn.site_positions(topo, geom, q0)[jnp.array(topo.feet)]
     base0 = q0[:3]
 
     def step(carry, k):
         q, u, ps = carry
         t = k * h
-        D = dyn.dynamics(topo, geom, q, u)
-        R = sp.quat_to_rot(q[3:7])
-        hips = q[:3] + hip_offset @ R.T
-        ps, tg = pl.plan(ps, t, spec, gait, q[:3], u[:3], hips, D.feet_pos, base0)
-        out = control(topo, geom, wbc, q, u, D, R, tg)
+        D, tg, out, ps = control_step(topo, geom, wbc, gait, spec, hip_offset, base0, q, u, t, ps)
         u_next = u + h * out.udot
         q_next = project_loops(topo, geom, dyn.integrate(q, u_next, h))
         rec = Trajectory(

@@ -48,16 +48,13 @@ import numpy as np
 from .. import metrics as mt
 from ..control import planner as pl
 from ..control.planner import GaitConfig
-from ..control.wbc import WBCConfig, control
+from ..control.wbc import WBCConfig
 from ..designs.base import Robot
 from ..errors import LegoptError
-from ..model import dynamics as dyn
 from ..model import loops
-from ..model import spatial as sp
 from ..model.mjcf import export_design
-from ..model.tree import joint_positions
 from ..sim.evaluate import SETTLE_CHECK, qp_converged, stride_speeds
-from ..sim.rollout import H, N, project_loops, task_params
+from ..sim.rollout import H, N, control_step, hip_offsets, project_loops, task_params
 
 INTEGRATORS = {
     "euler": mujoco.mjtIntegrator.mjINT_EULER,
@@ -165,19 +162,13 @@ def controller_fn(robot: Robot, wbc: WBCConfig, gait: GaitConfig, consistent: bo
     reuses one compilation.
     """
     topo = robot.topology
-    hip_bodies = jnp.array([topo.ancestors(topo.site_bodies[s])[-2] for s in topo.feet])
 
     def step(p, base0, q, u, t, ps, task):
         geom = robot.build(p)
         if consistent:
             q, u = loop_consistent(topo, geom, q, u)
         spec = pl.TaskSpec("task", task.height, task.velocity, 0.0, task.trot)
-        hip_offset = joint_positions(geom)[hip_bodies]
-        D = dyn.dynamics(topo, geom, q, u)
-        R = sp.quat_to_rot(q[3:7])
-        hips = q[:3] + hip_offset @ R.T
-        ps, tg = pl.plan(ps, t, spec, gait, q[:3], u[:3], hips, D.feet_pos, base0)
-        out = control(topo, geom, wbc, q, u, D, R, tg)
+        _, tg, out, ps = control_step(topo, geom, wbc, gait, spec, hip_offsets(topo, geom), base0, q, u, t, ps)
         diag = {
             "contact": tg.contact, "base_ref": tg.base.pos, "base_vel_ref": tg.base.vel,
             "lam_planned": out.lam_feet, "feet_ref": tg.feet_pos,
