@@ -20,12 +20,15 @@ and corrector.  With the controller's m close to n (58 variables, 46
 equalities) this is ~3.5x faster than factoring H = Q + GᵀWG and the Schur
 complement A H⁻¹ Aᵀ in every iteration; the iterates are the same.
 
-The iteration is run a fixed number of times (so it jits, vmaps and scans) and
-deliberately stops at the *relaxed* central point s∘nu = kappa instead of
-s∘nu = 0: the complementarity target never goes below kappa.  The solution
-map is then smooth, and its derivatives stay informative at active bounds
-(this is the idea of OptNet / differentiable log-barrier layers: Amos & Kolter,
-"OptNet", ICML 2017).
+The iteration runs at most a fixed number of times (a `while_loop`, so it jits,
+vmaps and scans; it is never differentiated) and stops early once a full Newton
+step moves nothing by more than 1e-10 relative: convergence is quadratic there,
+so the remaining iterations would not change the result.  It deliberately stops
+at the *relaxed* central point s∘nu = kappa instead of s∘nu = 0: the
+complementarity target never goes below kappa.  The solution map is then
+smooth, and its derivatives stay informative at active bounds (this is the idea
+of OptNet / differentiable log-barrier layers: Amos & Kolter, "OptNet", ICML
+2017).
 
 Derivatives are given by the implicit function theorem on the relaxed KKT
 conditions at the returned point,
@@ -50,6 +53,7 @@ from jax.scipy.linalg import cho_solve, solve_triangular
 Array = jax.Array
 
 _STEP_TO_BOUNDARY = 0.99
+_STEP_TOL = 1e-10  # early stop: relative size of the last full Newton step
 
 
 class QPError(RuntimeError):
@@ -65,6 +69,7 @@ class QPSolution(NamedTuple):
     dual_residual: Array  # scalar, |Qz + c + Aᵀy + Gᵀnu|_inf
     gap: Array  # scalar, mean(s*nu)  (≈ kappa at convergence, by design)
     complementarity: Array  # scalar, |s*nu - kappa|_inf: distance from the relaxed central point
+    iterations: Array  # scalar, interior-point iterations run (float: it rides through the derivative rules)
 
 
 class _Basis(NamedTuple):
@@ -142,35 +147,54 @@ def _residuals(Q, c, A, b, G, l, z, y, nu, s, kappa):
 
 def _ipm(Q, c, A, b, G, l, iterations, kappa):
     p, dtype = G.shape[0], Q.dtype
+    basis = _basis(Q, A, G)
+    Z, GZ = basis.Z, basis.GZ
+
+    # A does not change between iterations and every Newton step keeps A z = b, so the
+    # iteration runs on z = z_p + Z w (z_p: the minimum-norm solution of A z = b): an
+    # inequality-only QP in the n − m null-space coordinates, min ½wᵀ(ZᵀQZ)w + gᵀw s.t.
+    # (GZ) w + s = l_r. Its iterates are those of the full null-space Newton step (same
+    # algebra, fewer and smaller products: ~2× cheaper per iteration here).
+    zp = basis.Y @ solve_triangular(basis.R, b, trans="T")
+    g = Z.T @ (Q @ zp + c)
+    lr = l - G @ zp
+
+    def newton(L, s, nu, r_d, r_i, r_c):
+        # (ZᵀQZ + GZᵀ W GZ) dw = −r_d − GZᵀ W (r_i − r_c/nu),  W = diag(nu/s)
+        t = (nu * r_i - r_c) / s
+        dw = cho_solve((L, True), -r_d - GZ.T @ t)
+        ds = -r_i - GZ @ dw
+        return dw, ds, -(nu * ds + r_c) / s
+
+    def chol(w):
+        return jnp.linalg.cholesky(basis.ZQZ + (GZ.T * w) @ GZ)
 
     # Start (as CVXOPT does) from the minimiser of ½zᵀQz + cᵀz + ½|Gz - l|² on
     # Az = b, whose s̃ = l - Gz0 and ñu = -s̃ are then made positive by
     # Mehrotra's shifts (Nocedal & Wright §14.2); unlike fixed s = nu = 1 this
     # is covariant with the problem's scale (forces in N, ...).
-    basis = _basis(Q, A, G)
-    z0, y0 = _solve_reduced(Q, G, _factor(basis, jnp.ones(p, dtype)), G.T @ l - c, b)
-    r0 = l - G @ z0
+    w0 = cho_solve((chol(jnp.ones(p, dtype)), True), GZ.T @ lr - g)
+    r0 = lr - GZ @ w0
     s0 = r0 + jnp.maximum(-1.5 * jnp.min(r0, initial=0.0), 0.0)
     nu0 = -r0 + jnp.maximum(1.5 * jnp.max(r0, initial=0.0), 0.0)
-    g = s0 @ nu0
-    ok = g > jnp.finfo(dtype).tiny  # false only if r0 == 0
+    gap0 = s0 @ nu0
+    ok = gap0 > jnp.finfo(dtype).tiny  # false only if r0 == 0
     s0, nu0 = (
-        jnp.where(ok, s0 + 0.5 * g / jnp.where(ok, jnp.sum(nu0), 1.0), 1.0),
-        jnp.where(ok, nu0 + 0.5 * g / jnp.where(ok, jnp.sum(s0), 1.0), 1.0),
+        jnp.where(ok, s0 + 0.5 * gap0 / jnp.where(ok, jnp.sum(nu0), 1.0), 1.0),
+        jnp.where(ok, nu0 + 0.5 * gap0 / jnp.where(ok, jnp.sum(s0), 1.0), 1.0),
     )
 
-    def body(_, state):
-        z, y, nu, s = state
-        r_d = Q @ z + c + A.T @ y + G.T @ nu
-        r_p = A @ z - b
-        r_i = G @ z + s - l
-        f = _factor(basis, nu / s)
+    def body(state):
+        k, _, w, nu, s = state
+        r_d = basis.ZQZ @ w + g + GZ.T @ nu
+        r_i = GZ @ w + s - lr
+        L = chol(nu / s)
         sn = s * nu
         mu = _mean(sn)
 
         # Predictor: Newton step toward s∘nu = kappa (not 0), so the relaxed
         # central point is a fixed point of the whole iteration.
-        _, _, ds_a, dnu_a = _newton(Q, G, f, s, nu, r_d, r_p, r_i, sn - kappa)
+        _, ds_a, dnu_a = newton(L, s, nu, r_d, r_i, sn - kappa)
         a_aff = jnp.minimum(1.0, jnp.minimum(_max_step(s, ds_a), _max_step(nu, dnu_a)))
         mu_aff = _mean((s + a_aff * ds_a) * (nu + a_aff * dnu_a))
         excess = mu - kappa
@@ -178,20 +202,27 @@ def _ipm(Q, c, A, b, G, l, iterations, kappa):
         sigma = jnp.clip(ratio, 0.0, 1.0) ** 3
         target = kappa + sigma * jnp.maximum(excess, 0.0)
 
-        # Corrector: centring plus Mehrotra's second-order term, same factors.
-        dz, dy, ds, dnu = _newton(Q, G, f, s, nu, r_d, r_p, r_i, sn + ds_a * dnu_a - target)
-        alpha = jnp.minimum(
-            1.0, _STEP_TO_BOUNDARY * jnp.minimum(_max_step(s, ds), _max_step(nu, dnu))
-        )
-        new = (z + alpha * dz, y + alpha * dy, nu + alpha * dnu, s + alpha * ds)
+        # Corrector: centring plus Mehrotra's second-order term, same factor.
+        dw, ds, dnu = newton(L, s, nu, r_d, r_i, sn + ds_a * dnu_a - target)
+        alpha = jnp.minimum(1.0, _STEP_TO_BOUNDARY * jnp.minimum(_max_step(s, ds), _max_step(nu, dnu)))
+        new = (w + alpha * dw, nu + alpha * dnu, s + alpha * ds)
 
         # A breakdown (e.g. an infeasible problem driving W to overflow) keeps
         # the last finite iterate, whose residuals then report the failure.
         ok = jnp.all(jnp.array([jnp.all(jnp.isfinite(v)) for v in new]))
-        return tuple(jnp.where(ok, v, v0) for v, v0 in zip(new, state))
+        # Converged: a full step that moved nothing by more than STEP_TOL (relative). Newton
+        # converges quadratically here, so the iterate is then exact to round-off and the
+        # remaining fixed iterations would not change it.
+        step = jnp.max(jnp.array([jnp.max(jnp.abs(alpha * d), initial=0.0) / (1.0 + jnp.max(jnp.abs(v), initial=0.0))
+                                  for d, v in ((dw, w), (dnu, nu), (ds, s))]))
+        done = (~ok) | ((alpha == 1.0) & (step <= _STEP_TOL))
+        return (k + 1, done, *(jnp.where(ok, v, v0) for v, v0 in zip(new, (w, nu, s))))
 
-    z, y, nu, s = jax.lax.fori_loop(0, iterations, body, (z0, y0, nu0, s0))
-    sol = QPSolution(z, y, nu, s, *_residuals(Q, c, A, b, G, l, z, y, nu, s, kappa))
+    state = (jnp.zeros((), jnp.int32), jnp.zeros((), bool), w0, nu0, s0)
+    k, _, w, nu, s = jax.lax.while_loop(lambda st: (st[0] < iterations) & ~st[1], body, state)
+    z = zp + Z @ w
+    y = solve_triangular(basis.R, basis.Y.T @ -(Q @ z + c + G.T @ nu))  # Aᵀy = −(Qz + c + Gᵀnu)
+    sol = QPSolution(z, y, nu, s, *_residuals(Q, c, A, b, G, l, z, y, nu, s, kappa), k.astype(dtype))
     return sol, basis
 
 
@@ -225,7 +256,7 @@ def _solve_jvp(iterations, kappa, primals, tangents):
     corr = _newton(Q, G, f, s, nu, e_d, e_p, e_i, e_c)
     dz, dy, ds, dnu = (v + dv for v, dv in zip((dz, dy, ds, dnu), corr))
     zero = jnp.zeros_like(sol.primal_residual)  # diagnostics carry no derivative
-    return sol, QPSolution(dz, dy, dnu, ds, zero, zero, zero, zero)
+    return sol, QPSolution(dz, dy, dnu, ds, zero, zero, zero, zero, zero)
 
 
 @partial(jax.jit, static_argnames=("iterations", "kappa"))
@@ -233,8 +264,9 @@ def solve_qp(Q, c, A, b, G, l, *, iterations: int = 20, kappa: float = 1e-6) -> 
     """Solve min ½zᵀQz + cᵀz s.t. Az = b, Gz ≤ l to the relaxed point s∘nu = kappa.
 
     Shapes: Q (n, n), c (n,), A (m, n), b (m,), G (p, n), l (p,); m or p may be 0.
-    `iterations` is a static iteration count (the controller's QPs reach 1e-8
-    relative accuracy in 10-12); `kappa` is a static (hashable) barrier floor.
+    `iterations` is a static cap on the iteration count (the controller's QPs
+    reach 1e-8 relative accuracy in 10-12 and stop early when converged; the
+    count is returned in `iterations`); `kappa` is a static (hashable) barrier floor.
     The bias against the exact optimum is O(kappa / nu) for clearly active
     bounds, O(sqrt(kappa)) for degenerate ones (active with nu = 0).
 

@@ -103,6 +103,8 @@ def tracking(traj: Trajectory, task: str, gait: pl.GaitConfig, mu: float, h: flo
         "friction_violation_N": float(fric.max()),
         "swing_force_max_N": float(np.abs(np.where(c, 0.0, lam)).max()),
         "qp_primal_residual_max": float(np.asarray(traj.qp_primal).max()),
+        "qp_iterations_mean": float(np.asarray(traj.qp_iterations).mean()),
+        "qp_iterations_max": int(np.asarray(traj.qp_iterations).max()),
         "qp_failure": qp_failure(traj),
     }
     spec = pl.task(task)

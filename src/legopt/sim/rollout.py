@@ -64,6 +64,7 @@ class Trajectory(NamedTuple):
     loop_cond: jnp.ndarray  # (N, n_loops) condition number of each loop's passive-joint Jacobian
     qp_primal: jnp.ndarray  # (N,) QP primal residual
     qp_dual: jnp.ndarray  # (N,) QP dual residual
+    qp_iterations: jnp.ndarray  # (N,) interior-point iterations the QP needed
 
 
 def project_loops(topo, geom, q):
@@ -120,7 +121,7 @@ def simulate(robot: Robot, p, guess, task: TaskParams, steps: int = N, wbc: WBCC
             base_ref=tg.base.pos, base_vel_ref=tg.base.vel, feet_pos=D.feet_pos, feet_ref=tg.feet_pos,
             loop_residual=jnp.max(jnp.abs(loops.closure(topo, geom, q)), initial=0.0),
             loop_cond=loops.passive_condition_numbers(topo, geom, q),
-            qp_primal=out.sol.primal_residual, qp_dual=out.sol.dual_residual,
+            qp_primal=out.sol.primal_residual, qp_dual=out.sol.dual_residual, qp_iterations=out.sol.iterations,
         )
         return (q_next, u_next, ps), rec
 
