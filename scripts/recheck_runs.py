@@ -1,0 +1,36 @@
+"""Re-evaluate the final design of every committed run with the current code and compare its
+SMAV, PQ and PZR with the run's result.json (do the results still hold after a code change?).
+
+    python scripts/recheck_runs.py [docs/results/runs] [--tol 1e-6]   # exit 1 if any differs by more
+"""
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from legopt.designs import get_robot
+from legopt.optimize.objective import ObjectiveSpec, make_objective
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("runs", nargs="?", default="docs/results/runs")
+    ap.add_argument("--tol", type=float, default=1e-6)
+    args = ap.parse_args()
+    worst = 0.0
+    for path in sorted(Path(args.runs).glob("*/result.json")):
+        r = json.loads(path.read_text())
+        robot, final = get_robot(r["robot"]), r["final"]
+        p = robot.vector(final["params"])
+        spec = ObjectiveSpec(metric=r["metric"], tasks=tuple(r["tasks"]), steps=r["steps"])
+        _, aux = make_objective(robot, spec, p).value(p)
+        rel = max(abs(aux[k] - final[k]) / abs(final[k]) for k in ("smav", "pq", "pzr"))
+        worst = max(worst, rel)
+        print(f"{path.parent.name:16s} SMAV {aux['smav']:9.3f} PQ {aux['pq']:9.2f} PZR {aux['pzr']:7.3f}  max rel diff {rel:.1e}")
+    print(f"worst relative difference {worst:.1e} (tolerance {args.tol:g})")
+    return 0 if worst <= args.tol else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
