@@ -107,7 +107,8 @@ def test_objective_modes_and_fixed_parameters():
 
 @pytest.mark.slow
 @pytest.mark.xfail(reason="over 508 steps the loss is rugged at 1e-5 m in a1, a2, a3, a5: FD converges to AD "
-                          "only at steps ≤ 1e-6 (docs/performance.md); to be revisited with a larger QP barrier",
+                          "only at steps ≤ 1e-6. A larger QP barrier does not help (κ scan); the sensitivity explodes "
+                          "at POWER TROT's lift-offs (docs/performance.md)",
                    strict=False)
 def test_full_horizon_gradient():
     robot, p, f = setup("dog-v3", "paper:V3-SMAV", ObjectiveSpec())
