@@ -5,12 +5,12 @@ SMAV, PQ and PZR with the run's result.json (do the results still hold after a c
 """
 
 import argparse
-import json
 import sys
 from pathlib import Path
 
-from legopt.designs import get_robot
-from legopt.optimize.objective import ObjectiveSpec, make_objective
+from legopt.optimize.lbfgs import load_config
+from legopt.optimize.objective import make_objective
+from legopt.optimize.store import RunStore
 
 
 def main():
@@ -20,11 +20,11 @@ def main():
     args = ap.parse_args()
     worst = 0.0
     for path in sorted(Path(args.runs).glob("*/result.json")):
-        r = json.loads(path.read_text())
-        robot, final = get_robot(r["robot"]), r["final"]
+        store = RunStore.open(path.parent)
+        robot, _, spec, _, _ = load_config(store.config, str(path.parent / "config.json"))
+        final = store.result["final"]
         p = robot.vector(final["params"])
-        spec = ObjectiveSpec(metric=r["metric"], tasks=tuple(r["tasks"]), steps=r["steps"])
-        _, aux = make_objective(robot, spec, p).value(p)
+        _, aux = make_objective(robot, spec, p).value(p)  # the run's own spec: metric, tasks, barrier, controller
         rel = max(abs(aux[k] - final[k]) / abs(final[k]) for k in ("smav", "pq", "pzr"))
         worst = max(worst, rel)
         print(f"{path.parent.name:16s} SMAV {aux['smav']:9.3f} PQ {aux['pq']:9.2f} PZR {aux['pzr']:7.3f}  max rel diff {rel:.1e}")
