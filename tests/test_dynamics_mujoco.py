@@ -83,8 +83,9 @@ def test_stance_closes_and_keyframe_in_mujoco(preset):
     mujoco.mj_resetDataKeyframe(model, data, mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_KEY, "home"))
     mujoco.mj_forward(model, data)
     eq_rows = data.efc_type == mujoco.mjtConstraint.mjCNSTR_EQUALITY
-    assert eq_rows.sum() == 3 * len(robot.topology.loops)
-    assert np.abs(data.efc_pos[eq_rows]).max() <= 1e-8
+    # every Table II initial design is an exact parallelogram below (and the "+" ones above): one guide row each
+    assert eq_rows.sum() == 3 * len(robot.topology.loops) + len(robot.guides(p)) > 3 * len(robot.topology.loops)
+    assert np.abs(data.efc_pos[eq_rows]).max() <= 1e-8  # the guides hold at the standing pose too
     for s in robot.topology.feet:
         sid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, robot.topology.site_names[s])
         assert abs(data.site_xpos[sid][2] - robot.topology.foot_radius) < 1e-9  # the sphere touches z = 0
@@ -145,3 +146,17 @@ def test_passive_condition_numbers():
     for k, cc in enumerate(cols):
         s = np.linalg.svd(J[2 * k : 2 * k + 2][:, list(cc)], compute_uv=False)
         assert kappa[k] == pytest.approx(s[0] / s[1], rel=1e-10)
+
+
+def test_guides_exactly_for_the_parallelograms():
+    """Redundant links go to the loops whose opposite links are equal (to 0.01 mm), and only there."""
+    robot = get_robot("dog-v3")
+    names = lambda preset, **kw: sorted(g.name for g in robot.guides(robot.vector(robot.presets[preset] | kw)))  # noqa: E731
+    assert names("V3-SMAV+") == ["HL_lower_four_bar_guide", "HL_upper_five_bar_guide",
+                                 "HR_lower_four_bar_guide", "HR_upper_five_bar_guide"]
+    assert names("V3-SMAV") == ["HL_lower_four_bar_guide", "HR_lower_four_bar_guide"]  # a2 = 40 mm: a five-bar
+    assert names("V3-SMAV", b3=0.06 + 5e-6) == names("V3-SMAV")  # within the tolerance
+    assert names("V3-SMAV", b3=0.06 + 2e-5) == [] and names("paper:V3-SMAV") == []
+    model = mujoco.MjModel.from_xml_string(export_design(robot, robot.vector(robot.presets["paper:V3-SMAV"])))
+    assert model.ntendon == 0 and model.neq == len(robot.topology.loops)
+    assert get_robot("dog-v2").guides is None

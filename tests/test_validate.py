@@ -11,6 +11,7 @@ from legopt.model.tree import total_mass
 from legopt.sim.evaluate import evaluate
 from legopt.sim.rollout import H
 from legopt.validate.mujoco_loop import (
+    ModelTuning,
     ValidationError,
     ValidationResult,
     _substeps,
@@ -24,12 +25,12 @@ CI_DURATION = 1.0  # s: the 0.5 s settle, then the first swing of each diagonal
 HEIGHT_TOL = 0.05  # m, issue 6
 LOOP_TOL = 2e-3  # m, issue 6
 TORQUE_LIMIT = 60.0
-# Table II initial V3 designs: exact-parallelogram pantographs (b1 = b3, b2 = b4) that go flat in
-# every hind swing (κ of the passive-joint Jacobian 10³–10⁴). Measured (4.2 s, dt 2 ms,
-# implicitfast): in MuJoCo the HL pantograph leaves the parallelogram branch there at t ≈ 2.06 s
-# (K + P, zero on the branch, grows to 0.5–1.5 rad) and the robot falls at 2.3–2.6 s; our
-# simulator's loop projection keeps the branch. See the module doc of validate.mujoco_loop.
-INITIAL_V3_FALL = "pantograph change point in hind swing: MuJoCo leaves the parallelogram branch (measured falls at 2.3–2.6 s)"
+# Table II initial V3 designs: exact-parallelogram pantographs (b1 = b3, b2 = b4) whose change
+# point (all four pivots in line) every hind swing passes. Measured (dt 2 ms, implicitfast):
+# without the redundant link (`Guide`) MuJoCo's HL pantograph leaves the parallelogram branch at
+# t = 2.06 s (K + P, zero on the branch, reaches 1.5 rad by 2.5 s) and the robot falls at 2.3–2.6 s;
+# with it, all four initial designs run all four tasks (height error ≤ 0.9 mm, loop gaps ≤ 0.06 mm).
+BRANCH_CHECK = 2.5  # s: past the first departure from the branch without a guide
 
 
 def _design(robot_name, preset):
@@ -178,7 +179,7 @@ PAPER_PQ_LOOPS = "paper:V3-PQ: loop gaps up to 4.5 mm in hind swings (our simula
 @pytest.mark.parametrize(
     "design",
     [("dog-v2", None)]
-    + [pytest.param(("dog-v3", d), marks=pytest.mark.xfail(reason=INITIAL_V3_FALL, strict=False)) for d in V3_INITIAL]
+    + [("dog-v3", d) for d in V3_INITIAL]
     + [("dog-v3", d) for d in V3_PAPER]
     + [pytest.param(("dog-v3", "paper:V3-PQ"), marks=pytest.mark.xfail(reason=PAPER_PQ_LOOPS, strict=False))],
     ids=lambda d: d[1] or d[0],
@@ -193,6 +194,25 @@ def test_full_nominal_trot_in_mujoco(design):
           f"metrics {res.metrics}, wall {res.wall_time_s / max(res.simulated, 1e-9):.2f} s per simulated s")
     _check_trot(res, robot)
     assert res.tracking["stride_speed_error_max_m_s"] < 0.04  # 10 % of 0.4 m/s
+
+
+def test_guide_keeps_the_parallelogram_branch():
+    """An initial V3 design past its first pantograph change point: with the guide it stays on
+    the parallelogram branch (foot parallel to femur, q_K + q_P = 0); without, it leaves it."""
+    robot, p = _design("dog-v3", "V3-SMAV")
+    names = robot.topology.joint_names
+    kp = [[7 + names.index(f"{leg}_K"), 7 + names.index(f"{leg}_P")] for leg in ("HL", "HR")]
+    dev = {}
+    for guides in (True, False):
+        res = validate(robot, p, duration=BRANCH_CHECK, tuning=ModelTuning(guides=guides))
+        q = res.traces["qpos"]
+        dev[guides] = max(np.abs(q[:, i] + q[:, j]).max() for i, j in kp)
+        if guides:
+            _check_trot(res, robot)
+            flex = q[:, kp[0][0]] + np.pi / 2  # the change point: tibia ⟂ femur, q_K = −π/2
+            assert flex.min() < 0 < flex.max()  # it passed through it
+    assert dev[True] < 1e-4  # measured 7e-6 rad
+    assert dev[False] > 0.3  # measured 1.5 rad
 
 
 def test_cli_validate_and_stride_plot(tmp_path, capsys):
@@ -215,14 +235,11 @@ def test_cli_validate_and_stride_plot(tmp_path, capsys):
 
 
 RESULTS = __import__("pathlib").Path(__file__).parent.parent / "docs" / "results" / "runs"
-TABLE_II = ["V3-SMAV+", "V3-SMAV", "V3-PQ+", "V3-PZR+", "V3-PZR"]
-# Measured: the V3-PQ run could not leave its Table II start (docs/results.md); like the other
-# initial designs it takes the anti-parallelogram branch in MuJoCo and falls at 2.13 s.
-V3_PQ_FALL = "V3-PQ stayed at its degenerate initial design; falls in NOMINAL TROT at 2.13 s (docs/results.md)"
+TABLE_II = ["V3-SMAV+", "V3-SMAV", "V3-PQ+", "V3-PQ", "V3-PZR+", "V3-PZR"]
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("run", TABLE_II + [pytest.param("V3-PQ", marks=pytest.mark.xfail(reason=V3_PQ_FALL, strict=False))])
+@pytest.mark.parametrize("run", TABLE_II)
 def test_table_ii_designs_run_all_tasks_in_mujoco(run):
     """Issue 6 acceptance: the optimized designs of docs/results run all four tasks in MuJoCo."""
     from legopt.designs.base import load_design

@@ -29,6 +29,23 @@ class Parameter:
     doc: str = ""
 
 
+@dataclass(frozen=True)
+class Guide:
+    """A redundant link that carries an exact parallelogram through its change point.
+
+    When all four pivots of a parallelogram line up (the change point), its two assembly
+    branches meet and the linkage as drawn can continue as an anti-parallelogram: an
+    uncontrolled degree of freedom. Builders add a redundant parallel link that holds only on
+    the parallelogram branch; kinematically it is the linear joint relation
+    Σ coef_j·q_j = const (const taken at the standing pose). Our simulator keeps the branch
+    by construction (loop projection from the previous state), so the guide is what the
+    exported MJCF needs to be the same mechanism.
+    """
+
+    name: str
+    joints: tuple[tuple[str, float], ...]  # (hinge name, coefficient)
+
+
 @dataclass(frozen=True, eq=False)  # robots are registry singletons: hashed by identity (jit caches key on them)
 class Robot:
     name: str
@@ -38,6 +55,7 @@ class Robot:
     build: Callable  # p (n_p,) -> Geometry, pure JAX
     initial_guess: Callable  # p (numpy) -> hinge angles (nj,) in the intended assembly mode; checks feasibility
     presets: Mapping[str, Mapping[str, float]] = field(default_factory=dict)  # named initial designs
+    guides: Callable | None = None  # p (numpy) -> tuple[Guide, ...]: redundant parallelogram links (see Guide)
 
     @property
     def names(self) -> tuple[str, ...]:

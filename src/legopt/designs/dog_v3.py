@@ -27,7 +27,7 @@ import numpy as np
 
 from ..errors import InfeasibleDesignError
 from ..model.tree import PITCH_AXIS, ROLL_AXIS
-from .base import Parameter, Robot
+from .base import Guide, Parameter, Robot
 from .quadruped import (
     DOWN,
     FOOT_RADIUS,
@@ -61,6 +61,7 @@ PARAMETERS = (
 )
 NAMES = tuple(p.name for p in PARAMETERS)
 MIN_FOOT = 0.02  # shortest admissible foot segment f = L0 − a3 − b2
+PARALLELOGRAM_TOL = 1e-5  # opposite links equal to 0.01 mm (a machining tolerance): a parallelogram
 
 # Initial designs of Table II (mm, rad), DESIGN.md.
 _TABLE = {
@@ -241,6 +242,25 @@ def initial_guess(p):
     return np.array(q)
 
 
+def guides(p, tol: float = PARALLELOGRAM_TOL) -> tuple[Guide, ...]:
+    """Redundant links of the hind legs' exact parallelograms (see `Guide`).
+
+    Lower four-bar with b1 = b3, b2 = b4: the foot stays parallel to the femur, q_K + q_P = const.
+    Its change point (tibia ⟂ femur) lies 12° of knee flexion from the stance pose of the Table II
+    initial designs, so every hind swing passes it. Upper loop with a2 = 0, a1 = a4, a3 = a5: the
+    crank stays parallel to the knee lever, q_T − q_H − q_K = const (its change point, a straight or
+    folded knee, is never reached; the guide is added for the same reason all the same).
+    """
+    g = _lengths(np.asarray(p, dtype=float))
+    out = []
+    for leg in (leg for leg in LEGS if leg[0] == "H"):
+        if abs(g["b1"] - g["b3"]) <= tol and abs(g["b2"] - g["b4"]) <= tol:
+            out.append(Guide(f"{leg}_lower_four_bar_guide", ((f"{leg}_K", 1.0), (f"{leg}_P", 1.0))))
+        if g["a2"] <= tol and abs(g["a1"] - g["a4"]) <= tol and abs(g["a3"] - g["a5"]) <= tol:
+            out.append(Guide(f"{leg}_upper_five_bar_guide", ((f"{leg}_T", 1.0), (f"{leg}_H", -1.0), (f"{leg}_K", -1.0))))
+    return tuple(out)
+
+
 def assembly_mode(pos):
     """Branch signs of each hind-leg loop from world positions of its points (dict name → (3,)).
 
@@ -262,4 +282,5 @@ DOG_V3 = Robot(
     build,
     initial_guess,
     presets=PRESETS,
+    guides=guides,
 )

@@ -3,8 +3,10 @@
 Free-joint base, hinge joints in our body order (depth-first, so qpos/qvel match ours),
 explicit inertials (geoms carry no mass), sphere point feet that alone collide and only
 with the ground, closed loops as site-based `connect` equalities (site anchors follow
-the bodies; body anchors would be frozen at compile time), torque motors limited to
-±60 N m on the actuated hinges, and a keyframe `home` with the solved standing state.
+the bodies; body anchors would be frozen at compile time), the redundant links of exact
+parallelograms (`designs.base.Guide`) as fixed tendons held at their standing length,
+torque motors limited to ±60 N m on the actuated hinges, and a keyframe `home` with the
+solved standing state.
 """
 
 from __future__ import annotations
@@ -23,7 +25,7 @@ def _f(x) -> str:
     return " ".join(f"{float(v):.17g}" for v in np.atleast_1d(np.asarray(x, dtype=float)))
 
 
-def to_mjcf(topo: Topology, geom: Geometry, home_qpos=None, timestep: float = TIMESTEP) -> str:
+def to_mjcf(topo: Topology, geom: Geometry, home_qpos=None, timestep: float = TIMESTEP, guides=()) -> str:
     r = np.asarray(joint_positions(geom))
     sites = np.asarray(site_positions_local(geom))
     mass, com, inertia = (np.asarray(a) for a in (geom.mass, geom.com, geom.inertia))
@@ -73,6 +75,7 @@ def to_mjcf(topo: Topology, geom: Geometry, home_qpos=None, timestep: float = TI
         f'site2={quoteattr(topo.site_names[lp.site_b])}/>'
         for lp in topo.loops
     )
+    tendons, guide_eqs = _guides(topo, guides, home_qpos)
     actuators = "\n".join(
         f'    <motor name={quoteattr(topo.joint_names[i - 1])} joint={quoteattr(topo.joint_names[i - 1])} '
         f'ctrlrange="{-TORQUE_LIMIT:g} {TORQUE_LIMIT:g}" ctrllimited="true"/>'
@@ -93,8 +96,8 @@ def to_mjcf(topo: Topology, geom: Geometry, home_qpos=None, timestep: float = TI
     <geom name="ground" type="plane" size="0 0 0.05" contype="1" conaffinity="1" condim="3" friction="{FRICTION} 0.005 0.0001" rgba="0.8 0.85 0.8 1"/>
 {worldbody}
   </worldbody>
-  <equality>
-{equality}
+{tendons}  <equality>
+{equality}{guide_eqs}
   </equality>
   <actuator>
 {actuators}
@@ -103,9 +106,32 @@ def to_mjcf(topo: Topology, geom: Geometry, home_qpos=None, timestep: float = TI
 """
 
 
+def _guides(topo: Topology, guides, home_qpos) -> tuple[str, str]:
+    """Fixed tendons Σ coef·q of the guides and the equalities holding them at the home pose's value."""
+    if not guides:
+        return "", ""
+    if home_qpos is None:
+        raise ValueError("guides need home_qpos: each is held at its value in the standing pose")
+    qpos = np.asarray(home_qpos, dtype=float)
+    tendons, eqs = [], []
+    for g in guides:
+        unknown = [j for j, _ in g.joints if j not in topo.joint_names]
+        if unknown:
+            raise ValueError(f"guide {g.name}: unknown joint(s) {', '.join(unknown)}")
+        # hinge j is body j + 1, whose qpos index is 7 + j (free joint first, one coordinate per hinge)
+        length = sum(c * qpos[7 + topo.joint_names.index(j)] for j, c in g.joints)
+        terms = "".join(f'<joint joint={quoteattr(j)} coef="{_f(c)}"/>' for j, c in g.joints)
+        tendons.append(f"    <fixed name={quoteattr(g.name)}>{terms}</fixed>")
+        # hinges have qpos0 = 0, so the tendon's reference length is 0 and polycoef[0] is its held length
+        eqs.append(f'\n    <tendon name={quoteattr(g.name)} tendon1={quoteattr(g.name)} polycoef="{_f([length, 0, 0, 0, 0])}"/>')
+    return "  <tendon>\n" + "\n".join(tendons) + "\n  </tendon>\n", "".join(eqs)
+
+
 def export_design(robot, p) -> str:
-    """MJCF of a design with keyframe `home` at its solved standing state."""
+    """MJCF of a design with keyframe `home` at its solved standing state (and its guides, if any)."""
     from ..sim.initial_state import solve_initial_state
 
+    p = np.asarray(p, dtype=float)
     report = solve_initial_state(robot, p)
-    return to_mjcf(robot.topology, robot.build(np.asarray(p, dtype=float)), home_qpos=report.q0)
+    guides = robot.guides(p) if robot.guides is not None else ()
+    return to_mjcf(robot.topology, robot.build(p), home_qpos=report.q0, guides=guides)

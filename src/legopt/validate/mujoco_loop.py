@@ -22,11 +22,14 @@ are documented there.
 Measured (NOMINAL TROT, 4.2 s, dt = 2 ms, implicitfast): Dog V2 and five of the six paper
 optima trot with height error ≤ 0.8 mm, loop gaps ≤ 0.05 mm and SMAV/PQ/PZR within 3–15 % of
 our simulator. paper:V3-PQ trots too but its loops open by up to 4.5 mm in violent hind swings
-(our own simulator diverges on it at 0.7 s). The Table II *initial* V3 designs fall at 2.3–2.6 s: their exact-parallelogram
-pantographs (b1 = b3, b2 = b4) go flat — a change point, where the linkage may continue as an
-anti-parallelogram — in every hind swing; MuJoCo's linkage takes the other branch there (knee +
-ankle angle, zero on the parallelogram branch, grows to 0.5–1.5 rad), which the controller's model
-cannot follow. A falling run's `cause` names the worst near-singular loop (`_singularity_note`).
+(our own simulator diverges on it at 0.7 s). The Table II *initial* V3 designs are exact-
+parallelogram pantographs (b1 = b3, b2 = b4) that pass their change point (all four pivots in
+line, where the linkage may continue as an anti-parallelogram) in every hind swing. Exported
+bare, MuJoCo's linkage takes the other branch there (HL at t = 2.06 s: knee + ankle angle, zero
+on the parallelogram branch, reaches 1.5 rad by 2.5 s) and the robot falls at 2.3–2.6 s. Exported
+with the redundant link a builder adds (`designs.base.Guide`, a tendon equality), all four run
+all four tasks: height error ≤ 0.9 mm, loop gaps ≤ 0.06 mm (`ModelTuning.guides` switches it).
+A falling run's `cause` names the worst near-singular loop (`_singularity_note`).
 """
 
 from __future__ import annotations
@@ -85,7 +88,11 @@ class ModelTuning:
     foot_solref / foot_solimp / friction: the foot–ground contact, set on the foot geoms and
     the ground alike (MuJoCo mixes a pair's solref/solimp by solmix, friction by max). Kept as
     exported by default: the feet sink 1.5–3 mm under the robot's weight, and stiffer contacts
-    (solref 5 ms, solimp 0.99) did not keep V3-PQ from falling (measured; see the module doc).
+    (solref 5 ms, solimp 0.99) did not change the falls of the guide-less parallelograms (measured).
+    guides: whether the redundant links of exact parallelograms (`designs.base.Guide`, exported
+    as tendon equalities) act. Off, the Table II initial V3 designs leave the parallelogram
+    branch at their pantograph's change point and fall (measured; see the module doc) — kept
+    as a switch to show exactly that.
     """
 
     eq_solimp: tuple | None = (0.9999, 0.9999, 0.001, 0.5, 2.0)
@@ -93,6 +100,7 @@ class ModelTuning:
     foot_solref: tuple | None = None
     foot_solimp: tuple | None = None
     friction: float | None = None
+    guides: bool = True
 
 
 @dataclass(frozen=True)
@@ -205,6 +213,8 @@ def load_model(xml: str, dt: float, integrator: str, tuning: ModelTuning = Model
         m.eq_solref[:] = (tuning.eq_timeconst_steps * dt, 1.0)
     if tuning.eq_solimp is not None:
         m.eq_solimp[:] = tuning.eq_solimp
+    if not tuning.guides:
+        m.eq_active0[m.eq_type == mujoco.mjtEq.mjEQ_TENDON] = 0
     return m
 
 
