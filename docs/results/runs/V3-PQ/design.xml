@@ -133,11 +133,17 @@
       </body>
     </body>
   </worldbody>
+  <tendon>
+    <fixed name="HL_lower_four_bar_guide"><joint joint="HL_K" coef="1"/><joint joint="HL_P" coef="1"/></fixed>
+    <fixed name="HR_lower_four_bar_guide"><joint joint="HR_K" coef="1"/><joint joint="HR_P" coef="1"/></fixed>
+  </tendon>
   <equality>
     <connect name="HL_upper_five_bar" site1="HL_upper_coupler_end" site2="HL_knee_lever"/>
     <connect name="HL_lower_four_bar" site1="HL_lower_coupler_end" site2="HL_ankle_lever"/>
     <connect name="HR_upper_five_bar" site1="HR_upper_coupler_end" site2="HR_knee_lever"/>
     <connect name="HR_lower_four_bar" site1="HR_lower_coupler_end" site2="HR_ankle_lever"/>
+    <tendon name="HL_lower_four_bar_guide" tendon1="HL_lower_four_bar_guide" polycoef="-1.172727033282861e-05 0 0 0 0"/>
+    <tendon name="HR_lower_four_bar_guide" tendon1="HR_lower_four_bar_guide" polycoef="-1.172727033282861e-05 0 0 0 0"/>
   </equality>
   <actuator>
     <motor name="FL_HAA" joint="FL_HAA" ctrlrange="-60 60" ctrllimited="true"/>
