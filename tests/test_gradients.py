@@ -42,8 +42,8 @@ def central(f, p, step):
     return np.stack(cols, axis=-1)
 
 
-def check_against_fd(J_ad, f, p):
-    fd1, fd2 = central(f, p, FD_STEP), central(f, p, 2 * FD_STEP)
+def check_against_fd(J_ad, f, p, step=FD_STEP):
+    fd1, fd2 = central(f, p, step), central(f, p, 2 * step)
     scale = np.abs(fd1).max(axis=1, keepdims=True)
     well = np.abs(fd1 - fd2) <= 1e-5 * scale
     assert well.mean() >= 0.8, f"FD badly conditioned for most components: {np.abs(fd1 - fd2) / scale}"
@@ -105,17 +105,23 @@ def test_objective_modes_and_fixed_parameters():
         obj.value_and_grad(robot.defaults(), "adjoint")
 
 
+# Over 508 steps the loss is rugged on a 1e-6…1e-5 scale in a1, a2, a3, a5 (docs/performance.md:
+# the sensitivity explodes at POWER TROT's lift-offs), so FD at FD_STEP = 1e-5 measures a secant
+# across the ripples, not the derivative. Below that scale the loss is smooth: measured at
+# paper:V3-SMAV, central FD with h = 1e-8 and 2e-8 agree for all 30 components (h vs 2h within
+# 1e-5) and match AD to ≤ 7.8e-6 relative (h = 1e-7: 60 % well conditioned; 1e-6: up to 5e-2 off).
+# Round-off at 1e-8 is ε·L/h ≈ 1e-5 against gradients of 1e4–1e5.
+FULL_HORIZON_FD_STEP = 1e-8
+
+
 @pytest.mark.slow
-@pytest.mark.xfail(reason="over 508 steps the loss is rugged at 1e-5 m in a1, a2, a3, a5: FD converges to AD "
-                          "only at steps ≤ 1e-6. A larger QP barrier does not help (κ scan); the sensitivity explodes "
-                          "at POWER TROT's lift-offs (docs/performance.md)",
-                   strict=False)
 def test_full_horizon_gradient():
     robot, p, f = setup("dog-v3", "paper:V3-SMAV", ObjectiveSpec())
     J = np.asarray(jax.jit(jax.jacfwd(f))(jnp.asarray(p)))
     J_rev = np.asarray(jax.jit(jax.jacrev(f))(jnp.asarray(p)))
     assert np.abs(J - J_rev).max() <= 1e-8 * np.abs(J).max()
-    check_against_fd(J, jax.jit(f), p)
+    rel, well = check_against_fd(J, jax.jit(f), p, FULL_HORIZON_FD_STEP)
+    assert well.all()
 
 
 @pytest.mark.slow

@@ -9,9 +9,12 @@ with loss_t the chosen metric m (SMAV, −PQ or PZR) of task t's closed-loop rol
   tangent per free parameter pushed through x0(p) (eq. 9) and all N steps;
 * ``reverse`` — `jax.grad`: the adjoint, one backward sweep whatever n_p is;
 * ``fd`` — double-sided central differences, the paper's method: 2·n_p rollouts. The
-  step is FD_STEP = 1e-5 (m or rad) per parameter: the rollout is smooth (the QP's
-  barrier is relaxed) and accurate to ~1e-12, so truncation (∝ step²) and round-off
-  (∝ 1e-12 / step) balance near 1e-5 for lengths of 0.05–0.4 m.
+  step is FD_STEP = 1e-5 (m or rad) per parameter: the rollout is accurate to ~1e-12, so
+  truncation (∝ step²) and round-off (∝ 1e-12 / step) balance near 1e-5 for lengths of
+  0.05–0.4 m on short horizons. Over the full 508 steps the loss is rugged on a 1e-6…1e-5
+  scale in the upper five-bar lengths (docs/performance.md), and FD at this step is a secant
+  across the ripples — as the paper's FD gradient was; it converges to AD below 1e-7
+  (tests/test_gradients.py: test_full_horizon_gradient at 1e-8).
 
 All modes see exactly the same L. The stance guess of Newton's method is computed on
 the host from p and is not differentiated (the root is, by the implicit function theorem).
