@@ -160,3 +160,36 @@ def test_guides_exactly_for_the_parallelograms():
     model = mujoco.MjModel.from_xml_string(export_design(robot, robot.vector(robot.presets["paper:V3-SMAV"])))
     assert model.ntendon == 0 and model.neq == len(robot.topology.loops)
     assert get_robot("dog-v2").guides is None
+
+
+@pytest.mark.parametrize("preset", ["V3-SMAV+", "V3-SMAV"])
+def test_guides_are_invariants_of_the_closed_loops(preset):
+    """Each guide's tendon keeps its held length wherever the loops are closed on their branch:
+    turn the crank T in small steps (knee through the pantograph's change point and back), close
+    the loops by Newton on their passive joints, and read MuJoCo's tendon lengths there."""
+    from legopt.model.loops import passive_columns
+
+    robot = get_robot("dog-v3")
+    p = robot.vector(robot.presets[preset])
+    topo, geom = robot.topology, robot.build(p)
+    model = mujoco.MjModel.from_xml_string(export_design(robot, p))
+    data = mujoco.MjData(model)
+    mujoco.mj_resetDataKeyframe(model, data, 0)
+    held = model.eq_data[model.eq_type == mujoco.mjtEq.mjEQ_TENDON, 0]
+    assert model.ntendon == len(robot.guides(p)) == len(held) > 0
+    cols = np.array([c for pair in passive_columns(topo) for c in pair])  # velocity index 6 + j ↔ qpos 7 + j
+    iK, iT = (7 + topo.joint_names.index(n) for n in ("HL_K", "HL_T"))
+    jf = jax.jit(lambda q: (loops.loop_jacobian(topo, geom, q)[:, cols], loops.closure(topo, geom, q).reshape(-1)))
+    q, knee = data.qpos.copy(), []
+    for dT in np.r_[np.full(40, -0.01), np.full(40, 0.01)]:  # T down 0.4 rad, then back
+        q[[iT, iT + 7]] += dT  # HL_T and HR_T (each hind leg has 7 hinges)
+        for _ in range(8):
+            J, f = (np.asarray(a) for a in jf(jnp.asarray(q)))
+            q[cols + 1] -= np.linalg.solve(J, f)
+        assert np.abs(np.asarray(jf(jnp.asarray(q))[1])).max() < 1e-12
+        d2 = mujoco.MjData(model)
+        d2.qpos[:] = q
+        mujoco.mj_forward(model, d2)
+        assert np.abs(d2.ten_length - held).max() < 1e-9
+        knee.append(q[iK])
+    assert min(knee) < -np.pi / 2 < data.qpos[iK]  # through the change point (tibia ⟂ femur)

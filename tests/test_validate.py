@@ -29,7 +29,7 @@ TORQUE_LIMIT = 60.0
 # point (all four pivots in line) every hind swing passes. Measured (dt 2 ms, implicitfast):
 # without the redundant link (`Guide`) MuJoCo's HL pantograph leaves the parallelogram branch at
 # t = 2.06 s (K + P, zero on the branch, reaches 1.5 rad by 2.5 s) and the robot falls at 2.3–2.6 s;
-# with it, all four initial designs run all four tasks (height error ≤ 0.9 mm, loop gaps ≤ 0.06 mm).
+# with it, all four initial designs run all four tasks (height error < 1 mm, loop gaps ≤ 0.06 mm).
 BRANCH_CHECK = 2.5  # s: past the first departure from the branch without a guide
 
 
@@ -202,9 +202,9 @@ def test_guide_keeps_the_parallelogram_branch():
     robot, p = _design("dog-v3", "V3-SMAV")
     names = robot.topology.joint_names
     kp = [[7 + names.index(f"{leg}_K"), 7 + names.index(f"{leg}_P")] for leg in ("HL", "HR")]
-    dev = {}
+    dev, runs = {}, {}
     for guides in (True, False):
-        res = validate(robot, p, duration=BRANCH_CHECK, tuning=ModelTuning(guides=guides))
+        res = runs[guides] = validate(robot, p, duration=BRANCH_CHECK, tuning=ModelTuning(guides=guides))
         q = res.traces["qpos"]
         dev[guides] = max(np.abs(q[:, i] + q[:, j]).max() for i, j in kp)
         if guides:
@@ -212,6 +212,14 @@ def test_guide_keeps_the_parallelogram_branch():
             flex = q[:, kp[0][0]] + np.pi / 2  # the change point: tibia ⟂ femur, q_K = −π/2
             assert flex.min() < 0 < flex.max()  # it passed through it
     assert dev[True] < 1e-4  # measured 7e-6 rad
+    # Away from the change point the guide is redundant: before the first swing (t < 0.55 s) the
+    # guided and bare runs agree (measured 7e-4 rad, 0.04 N m; at each change-point passage the
+    # bare linkage's loops wobble, |q_K + q_P| up to 5e-3 rad, and the torques differ by ≤ 29 N m).
+    early = runs[True].traces["t"] < 0.55
+    assert np.abs(runs[True].traces["qpos"][early] - runs[False].traces["qpos"][early]).max() < 2e-3
+    assert np.abs(runs[True].traces["tau"][early] - runs[False].traces["tau"][early]).max() < 0.2
+    # What the guide is for (a measurement of this MuJoCo, 4.0.x, at these settings, not a
+    # property of the guide: a stiffer or different engine might keep the bare linkage on its branch)
     assert dev[False] > 0.3  # measured 1.5 rad
 
 
@@ -238,15 +246,28 @@ RESULTS = __import__("pathlib").Path(__file__).parent.parent / "docs" / "results
 TABLE_II = ["V3-SMAV+", "V3-SMAV", "V3-PQ+", "V3-PQ", "V3-PZR+", "V3-PZR"]
 
 
+def _runs_all_tasks(robot, p, label):
+    from legopt.sim.evaluate import TASKS
+
+    for task in TASKS:
+        res = validate(robot, p, task)
+        assert not res.fell, f"{label} {task}: {res.cause}"
+        assert res.tracking["height_error_max_m"] <= HEIGHT_TOL
+        assert res.tracking["loop_violation_max_m"] <= LOOP_TOL
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("run", TABLE_II)
 def test_table_ii_designs_run_all_tasks_in_mujoco(run):
     """Issue 6 acceptance: the optimized designs of docs/results run all four tasks in MuJoCo."""
     from legopt.designs.base import load_design
-    from legopt.sim.evaluate import TASKS
 
     d = load_design(get_robot("dog-v3"), RESULTS / run / "design.json")
-    for task in TASKS:
-        res = validate(d.robot, d.p, task)
-        assert not res.fell, f"{run} {task}: {res.cause}"
-        assert res.tracking["height_error_max_m"] <= HEIGHT_TOL
+    _runs_all_tasks(d.robot, d.p, run)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("preset", V3_INITIAL)
+def test_initial_designs_run_all_tasks_in_mujoco(preset):
+    """The Table II initial designs (exact parallelograms, with their guides) on all four tasks."""
+    _runs_all_tasks(*_design("dog-v3", preset), preset)

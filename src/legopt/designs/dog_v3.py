@@ -250,6 +250,10 @@ def guides(p, tol: float = PARALLELOGRAM_TOL) -> tuple[Guide, ...]:
     initial designs, so every hind swing passes it. Upper loop with a2 = 0, a1 = a4, a3 = a5: the
     crank stays parallel to the knee lever, q_T − q_H − q_K = const (its change point, a straight or
     folded knee, is never reached; the guide is added for the same reason all the same).
+    The tolerance is a switch, not a continuum: a four-bar just inside it whose b1 + b2 exceeds
+    b3 + b4 cannot close in a band around the change point (≈ 2.4° at 1e-5 m) and is carried
+    through it by the guide with a gap of that order; one just outside it gets no guide and,
+    passing within microns of flat, may leave its branch in MuJoCo like a bare parallelogram.
     """
     g = _lengths(np.asarray(p, dtype=float))
     out = []

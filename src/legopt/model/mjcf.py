@@ -7,6 +7,10 @@ the bodies; body anchors would be frozen at compile time), the redundant links o
 parallelograms (`designs.base.Guide`) as fixed tendons held at their standing length,
 torque motors limited to ±60 N m on the actuated hinges, and a keyframe `home` with the
 solved standing state.
+
+Only `export_design` adds a design's guides (`to_mjcf` takes them as an argument). They are
+massless and kinematic (a real second coupler would add its mass), and like the loops they
+keep MuJoCo's default softness here; `validate.mujoco_loop.ModelTuning` stiffens both.
 """
 
 from __future__ import annotations
@@ -113,6 +117,8 @@ def _guides(topo: Topology, guides, home_qpos) -> tuple[str, str]:
     if home_qpos is None:
         raise ValueError("guides need home_qpos: each is held at its value in the standing pose")
     qpos = np.asarray(home_qpos, dtype=float)
+    if qpos.shape != (7 + len(topo.joint_names),):
+        raise ValueError(f"home_qpos has shape {qpos.shape}, expected ({7 + len(topo.joint_names)},)")
     tendons, eqs = [], []
     for g in guides:
         unknown = [j for j, _ in g.joints if j not in topo.joint_names]
@@ -122,7 +128,7 @@ def _guides(topo: Topology, guides, home_qpos) -> tuple[str, str]:
         length = sum(c * qpos[7 + topo.joint_names.index(j)] for j, c in g.joints)
         terms = "".join(f'<joint joint={quoteattr(j)} coef="{_f(c)}"/>' for j, c in g.joints)
         tendons.append(f"    <fixed name={quoteattr(g.name)}>{terms}</fixed>")
-        # hinges have qpos0 = 0, so the tendon's reference length is 0 and polycoef[0] is its held length
+        # hinges carry no `ref` (qpos0 = 0): the tendon's reference length is 0 and polycoef[0] its held length
         eqs.append(f'\n    <tendon name={quoteattr(g.name)} tendon1={quoteattr(g.name)} polycoef="{_f([length, 0, 0, 0, 0])}"/>')
     return "  <tendon>\n" + "\n".join(tendons) + "\n  </tendon>\n", "".join(eqs)
 

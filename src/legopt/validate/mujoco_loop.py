@@ -28,7 +28,7 @@ line, where the linkage may continue as an anti-parallelogram) in every hind swi
 bare, MuJoCo's linkage takes the other branch there (HL at t = 2.06 s: knee + ankle angle, zero
 on the parallelogram branch, reaches 1.5 rad by 2.5 s) and the robot falls at 2.3–2.6 s. Exported
 with the redundant link a builder adds (`designs.base.Guide`, a tendon equality), all four run
-all four tasks: height error ≤ 0.9 mm, loop gaps ≤ 0.06 mm (`ModelTuning.guides` switches it).
+all four tasks: height error < 1 mm, loop gaps ≤ 0.06 mm (`ModelTuning.guides` switches it).
 A falling run's `cause` names the worst near-singular loop (`_singularity_note`).
 """
 
@@ -75,7 +75,7 @@ class ValidationError(LegoptError, ValueError):
 class ModelTuning:
     """Changes made to the loaded MjModel (None: keep what mjcf.py exported).
 
-    eq_solimp: impedance of the loop-closure `connect` equalities. MuJoCo's default
+    eq_solimp: impedance of every equality — the loop-closure `connect`s and the guides. MuJoCo's default
     (0.9, 0.95, …) makes them soft springs: the hind linkages carry ~10² N through levers of
     5–8 cm, and the loops opened by 3–7 mm within 50 ms (measured, V3-PQ and paper:V3-SMAV),
     after which the WBC — which assumes rigid loops and corrects f with Baumgarte gains 1/h² —
@@ -88,7 +88,7 @@ class ModelTuning:
     foot_solref / foot_solimp / friction: the foot–ground contact, set on the foot geoms and
     the ground alike (MuJoCo mixes a pair's solref/solimp by solmix, friction by max). Kept as
     exported by default: the feet sink 1.5–3 mm under the robot's weight, and stiffer contacts
-    (solref 5 ms, solimp 0.99) did not change the falls of the guide-less parallelograms (measured).
+    (solref 5 ms, solimp 0.99) did not keep V3-PQ from falling before it had its guide (measured).
     guides: whether the redundant links of exact parallelograms (`designs.base.Guide`, exported
     as tendon equalities) act. Off, the Table II initial V3 designs leave the parallelogram
     branch at their pantograph's change point and fall (measured; see the module doc) — kept
