@@ -106,28 +106,25 @@ def assemble(topo: Topology, geom: Geometry, cfg: WBCConfig, q, u, D: Dynamics, 
     J_ckc = loops.loop_jacobian(topo, geom, q)
     J_feet = D.J_feet.reshape(12, nv)
 
-    # --- objective: Σ w ‖A_t z − b_t‖² + torque and regularisation terms
-    Q = jnp.zeros((n, n))
-    cvec = jnp.zeros(n)
-
-    def add_task(Q, cvec, rows, target, w, cols):
-        At = jnp.zeros((rows.shape[0], n)).at[:, cols].set(rows)
-        return Q + w * At.T @ At, cvec - w * At.T @ target
-
+    # --- objective: Σ w ‖A_t z − b_t‖² + torque and regularisation terms. Every task acts on
+    # u̇ alone, so its Gauss–Newton terms fill only the (nv × nv) block of Q (built there, then
+    # padded: the dense n-wide products cost most of the adjoint's time in assembly).
     bt = tg.base
     a_lin = bt.acc + jnp.asarray(cfg.base_kp_lin) * (bt.pos - q[:3]) + jnp.asarray(cfg.base_kd_lin) * (bt.vel - u[:3])
     omega_w = base_R @ u[3:6]
     a_ang_w = jnp.asarray(cfg.base_kp_ang) * _orientation_error(base_R) + jnp.asarray(cfg.base_kd_ang) * (bt.omega - omega_w) + bt.domega
-    Q, cvec = add_task(Q, cvec, jnp.eye(3), a_lin, cfg.w_base_lin, slice(0, 3))
-    # u̇[3:6] is the body-frame angular acceleration: R u̇ = ω̇_world
-    Q, cvec = add_task(Q, cvec, base_R, a_ang_w, cfg.w_base_ang, slice(3, 6))
     swing = (1.0 - c_flag)[:, None]
     a_feet = tg.feet_acc + cfg.swing_kp * (tg.feet_pos - D.feet_pos) + cfg.swing_kd * (tg.feet_vel - D.feet_vel)
-    Q, cvec = add_task(
-        Q, cvec, (swing[:, :, None] * D.J_feet).reshape(12, nv), (swing * (a_feet - D.Jdu_feet)).reshape(12), cfg.w_swing, iu
-    )
+    J_sw = (swing[:, :, None] * D.J_feet).reshape(12, nv)
+    b_sw = (swing * (a_feet - D.Jdu_feet)).reshape(12)
+    Q_base = jnp.zeros((6, 6)).at[:3, :3].set(cfg.w_base_lin * jnp.eye(3)).at[3:, 3:].set(cfg.w_base_ang * base_R.T @ base_R)
+    # u̇[3:6] is the body-frame angular acceleration: R u̇ = ω̇_world
+    c_base = -jnp.concatenate([cfg.w_base_lin * a_lin, cfg.w_base_ang * base_R.T @ a_ang_w])
+    Q_uu = cfg.w_swing * J_sw.T @ J_sw + jnp.pad(Q_base, ((0, nv - 6), (0, nv - 6)))
+    c_u = -cfg.w_swing * J_sw.T @ b_sw + jnp.pad(c_base, (0, nv - 6))
     reg = jnp.concatenate([jnp.full(nv, cfg.reg_udot), jnp.full(nt, cfg.w_torque), jnp.full(12 + nl, cfg.reg_force)])
-    Q = Q + jnp.diag(reg)
+    Q = jnp.pad(Q_uu, ((0, n - nv), (0, n - nv))) + jnp.diag(reg)
+    cvec = jnp.pad(c_u, (0, n - nv))
 
     # --- equalities
     dyn_rows = jnp.concatenate([D.M, -S.T, -J_feet.T, -J_ckc.T], axis=1)
@@ -146,9 +143,7 @@ def assemble(topo: Topology, geom: Geometry, cfg: WBCConfig, q, u, D: Dynamics, 
     l_tau = jnp.full(2 * nt, cfg.tau_max)
     mu = cfg.mu
     pyramid = jnp.array([[1.0, 0.0, -mu], [-1.0, 0.0, -mu], [0.0, 1.0, -mu], [0.0, -1.0, -mu], [0.0, 0.0, -1.0]])
-    G_fr = jnp.zeros((20, n))
-    for i in range(4):
-        G_fr = G_fr.at[5 * i : 5 * i + 5, nv + nt + 3 * i : nv + nt + 3 * i + 3].set(c_flag[i] * pyramid)
+    G_fr = jnp.pad(jnp.kron(jnp.diag(c_flag), pyramid), ((0, 0), (nv + nt, nl)))  # a pyramid per stance foot
     l_fr = jnp.repeat(1.0 - c_flag, 5)
     G = jnp.concatenate([G_tau, G_fr])
     l = jnp.concatenate([l_tau, l_fr])

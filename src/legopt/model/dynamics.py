@@ -12,6 +12,7 @@ from __future__ import annotations
 from typing import NamedTuple
 
 import jax.numpy as jnp
+import numpy as np
 
 from . import spatial as sp
 from .tree import Geometry, Topology, joint_positions, site_positions_local
@@ -26,7 +27,6 @@ class Kinematics(NamedTuple):
     S0: jnp.ndarray  # (6, 6) motion subspace of the base
     v: tuple  # per body, spatial velocity (body coordinates)
     a_bias: tuple  # per body, spatial acceleration at u̇ = 0, no gravity
-    J: tuple  # per body, 6 x nv body Jacobian (body coordinates)
 
 
 def _hinge(topo: Topology, i: int):
@@ -34,7 +34,7 @@ def _hinge(topo: Topology, i: int):
 
 
 def kinematics(topo: Topology, geom: Geometry, q, u=None) -> Kinematics:
-    """Positions, transforms, velocities, bias accelerations and body Jacobians of every body."""
+    """Positions, transforms, velocities and bias accelerations of every body."""
     nv = topo.nv
     u = jnp.zeros(nv) if u is None else u
     r_joint = joint_positions(geom)
@@ -42,9 +42,8 @@ def kinematics(topo: Topology, geom: Geometry, q, u=None) -> Kinematics:
     S0 = jnp.block([[jnp.zeros((3, 3)), jnp.eye(3)], [R0.T, jnp.zeros((3, 3))]])
     v0 = S0 @ u[:6]
     a0 = jnp.concatenate([jnp.zeros(3), -jnp.cross(v0[:3], v0[3:])])
-    J0 = jnp.zeros((6, nv)).at[:, :6].set(S0)
 
-    Rs, ps, Xs, vs, accs, Js = [R0], [q[:3]], [jnp.eye(6)], [v0], [a0], [J0]
+    Rs, ps, Xs, vs, accs = [R0], [q[:3]], [jnp.eye(6)], [v0], [a0]
     for i in range(1, topo.nb):
         lam = topo.parents[i]
         Rrel = sp.rot_axis(topo.axes[i], q[6 + i])
@@ -57,8 +56,7 @@ def kinematics(topo: Topology, geom: Geometry, q, u=None) -> Kinematics:
         Xs.append(X)
         vs.append(vi)
         accs.append(X @ accs[lam] + sp.crm(vi) @ (s * qd))
-        Js.append((X @ Js[lam]).at[:, 5 + i].add(s))
-    return Kinematics(jnp.stack(Rs), jnp.stack(ps), tuple(Xs), S0, tuple(vs), tuple(accs), tuple(Js))
+    return Kinematics(jnp.stack(Rs), jnp.stack(ps), tuple(Xs), S0, tuple(vs), tuple(accs))
 
 
 def site_positions(topo: Topology, geom: Geometry, q, kin: Kinematics | None = None):
@@ -70,14 +68,29 @@ def site_positions(topo: Topology, geom: Geometry, q, kin: Kinematics | None = N
 
 
 def site_jacobians(topo: Topology, geom: Geometry, kin: Kinematics, sites):
-    """World-frame translational Jacobians (k, 3, nv) of the given site indices."""
+    """World-frame translational Jacobians (k, 3, nv) of the given site indices.
+
+    Column by column in the world (no body Jacobians): the base's linear velocity moves the
+    site 1:1, its body-frame ω by −[x − p₀]× R₀, and each ancestor hinge j by a_j × (x − p_j)
+    with a_j its world axis. All columns go in with one scatter.
+    """
     r = site_positions_local(geom)
-    out = []
-    for s in sites:
+    axes = jnp.asarray(np.array(topo.axes, dtype=float))
+    rows, cols, vals = [], [], []
+    for k, s in enumerate(sites):
         b = topo.site_bodies[s]
-        Jb = kin.J[b]
-        out.append(kin.R[b] @ (Jb[3:] - sp.skew(r[s]) @ Jb[:3]))
-    return jnp.stack(out)
+        x = kin.p[b] + kin.R[b] @ r[s]
+        anc = np.array(topo.ancestors(b)[:-1], dtype=int)  # hinged ancestors, the base excluded
+        base = jnp.concatenate([jnp.eye(3), -sp.skew(x - kin.p[0]) @ kin.R[0]], axis=1)  # (3, 6)
+        a = jnp.einsum("jab,jb->ja", kin.R[anc], axes[anc])  # (n_anc, 3) world hinge axes
+        hinge = jnp.cross(a, x - kin.p[anc]).T  # (3, n_anc)
+        dof = np.concatenate([np.arange(6), 5 + anc])
+        rows.append(np.repeat(3 * k + np.arange(3), len(dof)))
+        cols.append(np.tile(dof, 3))
+        vals.append(jnp.concatenate([base, hinge], axis=1).reshape(-1))
+    idx = (np.concatenate(rows), np.concatenate(cols))
+    J = jnp.zeros((3 * len(sites), topo.nv)).at[idx].set(jnp.concatenate(vals), unique_indices=True)
+    return J.reshape(len(sites), 3, topo.nv)
 
 
 def site_bias_accelerations(topo: Topology, geom: Geometry, kin: Kinematics, sites):
@@ -134,17 +147,28 @@ def mass_matrix(topo: Topology, geom: Geometry, q, kin: Kinematics | None = None
     def subspace(i):
         return kin.S0 if i == 0 else _hinge(topo, i)[:, None]
 
-    M = jnp.zeros((topo.nv, topo.nv))
+    # Blocks (j, i) for each body i and each of its ancestors j, gathered and set in one scatter
+    # (one .at[].set per block made ~170 full-matrix updates, costly in the adjoint).
+    rows, cols, vals = [], [], []
+
+    def put(j, i, blk):
+        rj, ci = np.arange(topo.nv)[dofs(j)], np.arange(topo.nv)[dofs(i)]
+        rows.append(np.repeat(rj, len(ci)))
+        cols.append(np.tile(ci, len(rj)))
+        vals.append(blk.reshape(-1))
+
     for i in range(topo.nb):
         F = Ic[i] @ subspace(i)
-        M = M.at[dofs(i), dofs(i)].set(subspace(i).T @ F)
+        put(i, i, subspace(i).T @ F)
         j = i
         while topo.parents[j] >= 0:
             F = kin.X[j].T @ F
             j = topo.parents[j]
             blk = subspace(j).T @ F
-            M = M.at[dofs(j), dofs(i)].set(blk).at[dofs(i), dofs(j)].set(blk.T)
-    return M
+            put(j, i, blk)
+            put(i, j, blk.T)
+    idx = (np.concatenate(rows), np.concatenate(cols))
+    return jnp.zeros((topo.nv, topo.nv)).at[idx].set(jnp.concatenate(vals), unique_indices=True)
 
 
 def integrate(q, u, dt):
