@@ -18,6 +18,7 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
+from legopt.control.planner import DT
 from legopt.model import loops
 from legopt.optimize.lbfgs import load_config
 from legopt.optimize.objective import make_objective
@@ -86,7 +87,7 @@ def main():
         k0 = max(int(bad[0]) - 8, 0) if bad.size else args.steps - 12
         print(f"design at {t:.4f}: loops {names}, passive columns {cols}")
         for k in range(k0, min(k0 + 14, args.steps)):
-            print(f"  step {k:3d} t {k * 0.0083:.3f} s  κ {np.round(kappa[k], 1)}  passive speeds "
+            print(f"  step {k:3d} t {k * DT:.3f} s  κ {np.round(kappa[k], 1)}  passive speeds "
                   f"{np.round(u[k, cols], 1)}  τ_HL {np.round(tau[k, 6:9], 1)}")
 
 
