@@ -2,8 +2,9 @@
 
     python scripts/diagnose_boundary.py [RUN] [--iterate K] [--evaluation N] [--task nominal-trot]
 
-Defaults: docs/results/runs/V3-PZR, iterate 28 and its rejected neighbour, evaluation 88
-(docs/results.md, "Why V3-PZR does not converge"). Prints
+Defaults: docs/results/experiments/V3-PZR-before-refused-step (V3-PZR as run before the
+optimizer's `refused_step`), iterate 28 and its rejected neighbour, evaluation 88 (docs/results.md,
+"Why V3-PZR crawled"). Prints
   1. L along the projected steepest descent at iterate K: secant slope / adjoint slope per step;
   2. the bisection, on the segment from iterate K to evaluation N, of where the rollout of
      `task` stops being finite;
@@ -28,7 +29,7 @@ from legopt.sim.rollout import simulate, task_params
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("run", nargs="?", default="docs/results/runs/V3-PZR")
+    ap.add_argument("run", nargs="?", default="docs/results/experiments/V3-PZR-before-refused-step")
     ap.add_argument("--iterate", type=int, default=28)
     ap.add_argument("--evaluation", type=int, default=88)
     ap.add_argument("--task", default="nominal-trot")

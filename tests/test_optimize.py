@@ -13,7 +13,7 @@ import pytest
 from legopt.cli import main
 from legopt.control import planner as pl
 from legopt.designs import get_robot
-from legopt.errors import InfeasibleDesignError
+from legopt.errors import DesignError, InfeasibleDesignError
 from legopt.optimize import lbfgs
 from legopt.optimize.objective import ObjectiveSpec
 from legopt.optimize.store import EVALS, ITERS, RunError, RunStore
@@ -80,6 +80,49 @@ def test_converges_and_rejects_infeasible_trial_points(tmp_path, bowl):
     assert "<mujoco" in (tmp_path / "run" / "design.xml").read_text()
 
 
+class Edge(Bowl):
+    """Its optimum p1 = 0.10 lies beyond the refusal at 0.12: the best design is on a failure boundary."""
+
+    def value_and_grad(self, x, mode):
+        L, aux, g = super().value_and_grad(x, mode)
+        p1 = float(x[0])
+        L = 100 + 1e4 * (p1 - 0.10) ** 2
+        return L, {**aux, "smav": L, "pq": -L}, np.array([2e4 * (p1 - 0.10)])
+
+
+def test_refused_trial_points_backtrack_by_refused_step(tmp_path, monkeypatch):
+    """After a refused trial point the line search goes θ = refused_step of the way there (not
+    ~3e-4 of it, as with the old value f(z0) + 1), so a run whose optimum sits on a failure boundary
+    converges to the boundary; with the old policy (refused_step None, the folders written before)
+    it stops abnormally."""
+    monkeypatch.setattr(lbfgs, "make_objective", lambda robot, spec, p, fixed=(): Edge(robot, spec, p, fixed))
+    res = lbfgs.start(tmp_path / "new", V2F, V2F.defaults(), SPEC, progress=quiet)
+    evals = RunStore.open(tmp_path / "new").evaluations()
+    p = [e["params"]["p1"] for e in evals]
+    assert evals[1]["status"] == "rejected"  # the first step runs to the bound p1 = 0.05
+    assert p[2] - p[0] == pytest.approx(0.2 * (p[1] - p[0]), rel=1e-9)
+    assert res["success"] and res["iterations"] <= 40
+    assert res["final"]["params"]["p1"] == pytest.approx(0.12, abs=1e-5)
+    old = lbfgs.start(tmp_path / "old", V2F, V2F.defaults(), SPEC, options=lbfgs.Options(refused_step=None), progress=quiet)
+    assert not old["success"]
+    with pytest.raises(DesignError, match="refused_step"):
+        lbfgs.Options(refused_step=0.5)
+
+
+def test_a_stalled_run_restarts_once_where_it_stopped(tmp_path, monkeypatch):
+    """At the boundary optimum SciPy stops on relative reduction with a large projected gradient
+    (the refusal, not the slope, stops it): restarted there with a fresh memory once, after a
+    segment that made progress; the restart gains nothing, so there is no second one."""
+    monkeypatch.setattr(lbfgs, "make_objective", lambda robot, spec, p, fixed=(): Edge(robot, spec, p, fixed))
+    msgs: list[str] = []
+    res = lbfgs.start(tmp_path / "a", V2F, V2F.defaults(), SPEC, progress=msgs.append)
+    assert res["restarts"] == 1 and [m for m in msgs if "restart" in m][0].startswith("    restart 1 where L-BFGS-B stalled")
+    assert res["success"] and res["projected_grad_scaled_inf"] > 0.1
+    off = lbfgs.start(tmp_path / "b", V2F, V2F.defaults(), SPEC, options=lbfgs.Options(restart_stalled=False), progress=quiet)
+    assert off["restarts"] == 0
+    assert res["final"]["params"]["p1"] == pytest.approx(off["final"]["params"]["p1"], abs=1e-6)
+
+
 def test_resume_after_kill_equals_uninterrupted(tmp_path, bowl, monkeypatch):
     full = lbfgs.start(tmp_path / "a", V2F, V2F.defaults(), SPEC, progress=quiet)
     n_full = len(RunStore(tmp_path / "a").evaluations())
@@ -142,6 +185,9 @@ def test_config_round_trip():
     robot, p0, spec, fixed, options = lbfgs.load_config(cfg)
     assert robot is V3 and np.array_equal(p0, V3.defaults()) and spec == SPEC
     assert fixed == ("a2", "xi") and options.max_iter == 7
+    del cfg["options"]["refused_step"], cfg["options"]["restart_stalled"]  # a folder written before them:
+    old = lbfgs.load_config(cfg)[4]  # the old rejection value, no restart of a stalled run
+    assert old.refused_step is None and old.restart_stalled is False
 
 
 def test_infeasible_init_is_refused_before_any_iteration(tmp_path, capsys):

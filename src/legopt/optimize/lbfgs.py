@@ -12,17 +12,29 @@ L by gtol·|L0| across a parameter's whole range; at most max_iter iterations.
 
 Trial points the model refuses are *rejected*, never a crash and never a silent NaN: a
 linkage that cannot close (or flips its assembly mode) at the stance pose, a rollout whose
-QP stopped converging, or a non-finite L or ∇L. Such a point gets the value f(z0) + 1
-(i.e. L0 + |L0|: worse than every iterate, since iterates only descend from z0) and a zero
-gradient, so the Moré–Thuente line search brackets it and backtracks. The barrier on the closed chains'
-condition numbers is part of L (objective.py).
+QP stopped converging, or a non-finite L or ∇L. Such a point z = z_k + Δ gets the value and
+gradient of the quadratic along Δ that has the iterate's value and slope a = ∇f_kᵀΔ and its
+minimum at θ = refused_step of the way:
+
+    f(z) = f_k + a (1 − 1/(2θ)),      ∇f(z) = ∇f_k − a/(θ‖Δ‖²) Δ,
+
+so it fails the Armijo test and the Moré–Thuente line search, whose cubic then is this
+quadratic, backtracks to θ·Δ. (The earlier value f(z0) + 1 with a zero gradient made it
+backtrack to ~3e-4 of a refused step, and V3-PZR crawled along a failure boundary for 40
+iterations: docs/results.md.) The barrier on the closed chains' condition numbers is part of
+L (objective.py).
 
 When L-BFGS-B stops while a trial point it discarded is better by more than ftol — its
 Armijo test compares with the slope at the iterate, which a chain passing near a dead point
 makes huge (measured: the Table II initial designs, whose exact-parallelogram pantographs go
 flat mid-swing, have |∇L| ~ 10⁷ and a 17 %-better point 0.17 away was refused) — it is
-restarted from that point with a fresh memory, at most max_restarts times; the restart point
-is logged as the next iteration.
+restarted from that point with a fresh memory; the restart point is logged as the next
+iteration. When L-BFGS-B stops on its relative-reduction test with the projected gradient still
+above gtol, after a segment that did lower L by more than ftol, it is restarted where it stopped
+with a fresh memory (`restart_stalled`): its last line search made no progress along a
+quasi-Newton direction that the rejected and rugged neighbourhood of a feasibility edge had
+spoiled (measured on V3-SMAV: stopped after 5 iterations with projected gradient 0.20). At most
+max_restarts restarts of either kind.
 
 Every evaluation is appended to the run's journal before the optimizer sees it. L-BFGS-B
 is deterministic, so `--resume` re-runs it from x0 answering from the journal (each trial
@@ -63,6 +75,11 @@ class Options:
     maxcor: int = 10  # L-BFGS memory pairs
     maxls: int = 20  # evaluations per line search
     max_restarts: int = 3  # restarts from a better point a line search discarded (see optimize)
+    # where the line search goes after a refused trial point, as a fraction of its step (module doc);
+    # None: the value f(z0) + 1 and a zero gradient, as in run folders written before this option
+    refused_step: float | None = 0.2
+    # restart a run that stalled by relative reduction (module doc); False in folders written before
+    restart_stalled: bool = True
     mode: str = "reverse"  # gradient mode (the adjoint: one backward sweep for any n_p)
 
     def __post_init__(self):
@@ -70,6 +87,9 @@ class Options:
             raise DesignError(f"unknown gradient mode {self.mode!r}; valid: {', '.join(MODES)}")
         if self.max_iter < 1:
             raise DesignError(f"max_iter must be ≥ 1, got {self.max_iter}")
+        if self.refused_step is not None and not 0.0 < self.refused_step < 0.5:
+            # θ ≥ 0.5 would give a refused point a value ≤ f_k, which the Armijo test could accept
+            raise DesignError(f"refused_step must lie in (0, 0.5), got {self.refused_step}")
 
 
 # -- configuration: everything a run needs, as JSON -------------------------------------------
@@ -108,7 +128,10 @@ def load_config(cfg: dict, where: str = "config.json"):
     wbc = _from_dict(WBCConfig, spec_d.pop("wbc", {}), f"{where}: spec.wbc")
     gait = _from_dict(GaitConfig, spec_d.pop("gait", {}), f"{where}: spec.gait")
     spec = _from_dict(ObjectiveSpec, {**spec_d, "wbc": wbc, "gait": gait}, f"{where}: spec")
-    options = _from_dict(Options, cfg.get("options", {}), f"{where}: options")
+    options_d = dict(cfg.get("options", {}))
+    options_d.setdefault("refused_step", None)  # folders written before the options existed
+    options_d.setdefault("restart_stalled", False)
+    options = _from_dict(Options, options_d, f"{where}: options")
     return robot, p0, spec, tuple(cfg.get("fixed", ())), options
 
 
@@ -125,8 +148,10 @@ def _rejection(aux: dict, value: float, grad) -> str | None:
 class _Journaled:
     """SciPy's fun(z) → (f, ∇f): memoised, journaled, replayed on resume, rejecting bad points."""
 
-    def __init__(self, obj, mode, store: RunStore, progress):
+    def __init__(self, obj, mode, store: RunStore, progress, refused_step=None):
         self.obj, self.mode, self.store, self.progress = obj, mode, store, progress
+        self.refused_step = refused_step
+        self.origin = None  # the iterate the current line search starts from (set by _optimize)
         lo, hi = obj.robot.bounds()
         idx = [obj.robot.names.index(n) for n in obj.free]
         self.lo, self.hi = lo[idx], hi[idx]
@@ -182,11 +207,21 @@ class _Journaled:
             self.scale = max(abs(rec["L"]), 1.0) if np.isfinite(rec["L"]) else 1.0
         return rec
 
+    def _scaled(self, rec):
+        return rec["L"] / self.scale, np.asarray(rec["grad"]) * self.span / self.scale
+
     def __call__(self, z):
         rec = self.record(z)
-        if rec["status"] != "ok":  # worse than every iterate: they only descend from f(z0)
-            return self.records[0]["L"] / self.scale + 1.0, np.zeros(len(z))
-        return rec["L"] / self.scale, np.asarray(rec["grad"]) * self.span / self.scale
+        if rec["status"] == "ok":
+            return self._scaled(rec)
+        if self.refused_step is not None and self.origin is not None:
+            fk, gk = self._scaled(self.record(self.origin))
+            d = np.asarray(z, dtype=float) - np.asarray(self.origin, dtype=float)
+            a, theta = float(gk @ d), self.refused_step
+            if a < 0.0:  # a descent step: the quadratic with its minimum at θ·d (module doc)
+                return fk + a * (1.0 - 0.5 / theta), gk - a / (theta * float(d @ d)) * d
+        # worse than every iterate: they only descend from f(z0)
+        return self.records[0]["L"] / self.scale + 1.0, np.zeros(len(z))
 
     def elapsed(self) -> float:
         return float(sum(r["wall_s"] for r in self.records))
@@ -201,6 +236,17 @@ def _summary(rec: dict) -> dict:
 def projected_gradient(z, gz):
     """SciPy's projected gradient on the box [0, 1]: each component clipped by the distance to its bound."""
     return np.where(gz < 0, np.maximum(z - 1.0, gz), np.minimum(z, gz))
+
+
+def _projected_inf(rec: dict, fun: _Journaled) -> float:
+    gz = np.asarray(rec["grad"]) * fun.span / fun.scale
+    return float(np.abs(projected_gradient(np.asarray(rec["z"]), gz)).max(initial=0.0))
+
+
+def _stalled(res, final: dict, segment_L: float, fun: _Journaled, options: Options) -> bool:
+    """L-BFGS-B stopped on relative reduction, not at a small projected gradient, after a segment that made progress."""
+    progressed = (segment_L - final["L"]) / fun.scale > options.ftol
+    return bool(res.success) and "REDUCTION" in str(res.message) and progressed and _projected_inf(final, fun) > options.gtol
 
 
 def _iteration_record(k: int, fun: _Journaled, rec: dict) -> dict:
@@ -233,7 +279,7 @@ def _optimize(store: RunStore, progress) -> dict:
     robot, p0, spec, fixed, options = load_config(store.config, str(store.path / "config.json"))
     obj = make_objective(robot, spec, p0, fixed)
     store.repair()  # a kill may have torn the last journal line
-    fun = _Journaled(obj, options.mode, store, progress)
+    fun = _Journaled(obj, options.mode, store, progress, options.refused_step)
     logged = store.iterations()
     if fun.journal:
         progress(f"{store.path}: resuming — replaying {len(fun.journal)} journaled evaluations")
@@ -243,6 +289,7 @@ def _optimize(store: RunStore, progress) -> dict:
     first = fun.record(z0)
     if first["status"] != "ok":
         raise OptimizationError(f"the initial design is refused: {first['reason']}")
+    fun.origin = z0
     iteration = [0]
 
     def log(rec):
@@ -257,10 +304,10 @@ def _optimize(store: RunStore, progress) -> dict:
 
     def callback(intermediate_result):
         iteration[0] += 1
-        last_iterate[0] = np.array(intermediate_result.x)
+        last_iterate[0] = fun.origin = np.array(intermediate_result.x)
         log(fun.record(last_iterate[0]))
 
-    z_start, restarts = z0, 0
+    z_start, restarts, segment_L = z0, 0, first["L"]
     while True:
         res = minimize(fun, z_start, jac=True, method="L-BFGS-B", bounds=[(0.0, 1.0)] * len(z0), callback=callback,
                        options={"maxiter": options.max_iter - iteration[0], "ftol": options.ftol,
@@ -270,22 +317,31 @@ def _optimize(store: RunStore, progress) -> dict:
             final = fun.record(last_iterate[0])
         best = min((r for r in fun.records if r["status"] == "ok"), key=lambda r: r["L"])
         gain = (final["L"] - best["L"]) / max(abs(final["L"]), abs(best["L"]), fun.scale)
-        if gain <= options.ftol or restarts >= options.max_restarts or iteration[0] >= options.max_iter:
+        if restarts >= options.max_restarts or iteration[0] >= options.max_iter:
             break
-        # A line search discarded a clearly better trial point (its Armijo test used a slope made huge
-        # by a near-singular chain): restart L-BFGS-B there, with a fresh memory, as the next iterate.
-        restarts += 1
-        progress(f"    restart {restarts} from evaluation {best['n']} (L {best['L']:.6g}; L-BFGS-B ended at "
-                 f"{final['L']:.6g}: {res.message})")
-        z_start = np.asarray(best["z"])
-        iteration[0] += 1
-        last_iterate[0] = z_start
-        log(best)
+        if gain > options.ftol:
+            # A line search discarded a clearly better trial point (its Armijo test used a slope made huge
+            # by a near-singular chain): restart L-BFGS-B there, with a fresh memory, as the next iterate.
+            restarts += 1
+            progress(f"    restart {restarts} from evaluation {best['n']} (L {best['L']:.6g}; L-BFGS-B ended at "
+                     f"{final['L']:.6g}: {res.message})")
+            z_start = np.asarray(best["z"])
+            iteration[0] += 1
+            last_iterate[0] = fun.origin = z_start
+            log(best)
+        elif options.restart_stalled and _stalled(res, final, segment_L, fun, options):
+            restarts += 1
+            progress(f"    restart {restarts} where L-BFGS-B stalled (L {final['L']:.6g}, projected gradient "
+                     f"{_projected_inf(final, fun):.3g}: {res.message})")
+            z_start = np.asarray(final["z"])
+            last_iterate[0] = fun.origin = z_start
+        else:
+            break
+        segment_L = fun.record(z_start)["L"]
     if fun.replayed < len(fun.journal):
         raise RunError(f"{store.path}: the optimizer finished after {fun.replayed} of the journal's "
                        f"{len(fun.journal)} evaluations: the journal belongs to a different run")
-    gz = np.asarray(final["grad"]) * fun.span / fun.scale
-    pg = float(np.abs(projected_gradient(np.asarray(final["z"]), gz)).max(initial=0.0))
+    pg = _projected_inf(final, fun)
     status = "converged" if res.success else ("max_iter" if iteration[0] >= options.max_iter else "stopped")
     result = {
         "status": status, "success": bool(res.success), "message": str(res.message),
