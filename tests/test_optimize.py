@@ -109,20 +109,6 @@ def test_refused_trial_points_backtrack_by_refused_step(tmp_path, monkeypatch):
         lbfgs.Options(refused_step=0.5)
 
 
-def test_a_stalled_run_restarts_once_where_it_stopped(tmp_path, monkeypatch):
-    """At the boundary optimum SciPy stops on relative reduction with a large projected gradient
-    (the refusal, not the slope, stops it): restarted there with a fresh memory once, after a
-    segment that made progress; the restart gains nothing, so there is no second one."""
-    monkeypatch.setattr(lbfgs, "make_objective", lambda robot, spec, p, fixed=(): Edge(robot, spec, p, fixed))
-    msgs: list[str] = []
-    res = lbfgs.start(tmp_path / "a", V2F, V2F.defaults(), SPEC, progress=msgs.append)
-    assert res["restarts"] == 1 and [m for m in msgs if "restart" in m][0].startswith("    restart 1 where L-BFGS-B stalled")
-    assert res["success"] and res["projected_grad_scaled_inf"] > 0.1
-    off = lbfgs.start(tmp_path / "b", V2F, V2F.defaults(), SPEC, options=lbfgs.Options(restart_stalled=False), progress=quiet)
-    assert off["restarts"] == 0
-    assert res["final"]["params"]["p1"] == pytest.approx(off["final"]["params"]["p1"], abs=1e-6)
-
-
 def test_resume_after_kill_equals_uninterrupted(tmp_path, bowl, monkeypatch):
     full = lbfgs.start(tmp_path / "a", V2F, V2F.defaults(), SPEC, progress=quiet)
     n_full = len(RunStore(tmp_path / "a").evaluations())
@@ -185,9 +171,8 @@ def test_config_round_trip():
     robot, p0, spec, fixed, options = lbfgs.load_config(cfg)
     assert robot is V3 and np.array_equal(p0, V3.defaults()) and spec == SPEC
     assert fixed == ("a2", "xi") and options.max_iter == 7
-    del cfg["options"]["refused_step"], cfg["options"]["restart_stalled"]  # a folder written before them:
-    old = lbfgs.load_config(cfg)[4]  # the old rejection value, no restart of a stalled run
-    assert old.refused_step is None and old.restart_stalled is False
+    del cfg["options"]["refused_step"]  # a folder written before the option existed: the old rejection value
+    assert lbfgs.load_config(cfg)[4].refused_step is None
 
 
 def test_infeasible_init_is_refused_before_any_iteration(tmp_path, capsys):

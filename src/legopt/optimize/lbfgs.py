@@ -28,13 +28,8 @@ When L-BFGS-B stops while a trial point it discarded is better by more than ftol
 Armijo test compares with the slope at the iterate, which a chain passing near a dead point
 makes huge (measured: the Table II initial designs, whose exact-parallelogram pantographs go
 flat mid-swing, have |∇L| ~ 10⁷ and a 17 %-better point 0.17 away was refused) — it is
-restarted from that point with a fresh memory; the restart point is logged as the next
-iteration. When L-BFGS-B stops on its relative-reduction test with the projected gradient still
-above gtol, after a segment that did lower L by more than ftol, it is restarted where it stopped
-with a fresh memory (`restart_stalled`): its last line search made no progress along a
-quasi-Newton direction that the rejected and rugged neighbourhood of a feasibility edge had
-spoiled (measured on V3-SMAV: stopped after 5 iterations with projected gradient 0.20). At most
-max_restarts restarts of either kind.
+restarted from that point with a fresh memory, at most max_restarts times; the restart point
+is logged as the next iteration.
 
 Every evaluation is appended to the run's journal before the optimizer sees it. L-BFGS-B
 is deterministic, so `--resume` re-runs it from x0 answering from the journal (each trial
@@ -78,8 +73,6 @@ class Options:
     # where the line search goes after a refused trial point, as a fraction of its step (module doc);
     # None: the value f(z0) + 1 and a zero gradient, as in run folders written before this option
     refused_step: float | None = 0.2
-    # restart a run that stalled by relative reduction (module doc); False in folders written before
-    restart_stalled: bool = True
     mode: str = "reverse"  # gradient mode (the adjoint: one backward sweep for any n_p)
 
     def __post_init__(self):
@@ -129,8 +122,7 @@ def load_config(cfg: dict, where: str = "config.json"):
     gait = _from_dict(GaitConfig, spec_d.pop("gait", {}), f"{where}: spec.gait")
     spec = _from_dict(ObjectiveSpec, {**spec_d, "wbc": wbc, "gait": gait}, f"{where}: spec")
     options_d = dict(cfg.get("options", {}))
-    options_d.setdefault("refused_step", None)  # folders written before the options existed
-    options_d.setdefault("restart_stalled", False)
+    options_d.setdefault("refused_step", None)  # folders written before the option existed
     options = _from_dict(Options, options_d, f"{where}: options")
     return robot, p0, spec, tuple(cfg.get("fixed", ())), options
 
@@ -243,12 +235,6 @@ def _projected_inf(rec: dict, fun: _Journaled) -> float:
     return float(np.abs(projected_gradient(np.asarray(rec["z"]), gz)).max(initial=0.0))
 
 
-def _stalled(res, final: dict, segment_L: float, fun: _Journaled, options: Options) -> bool:
-    """L-BFGS-B stopped on relative reduction, not at a small projected gradient, after a segment that made progress."""
-    progressed = (segment_L - final["L"]) / fun.scale > options.ftol
-    return bool(res.success) and "REDUCTION" in str(res.message) and progressed and _projected_inf(final, fun) > options.gtol
-
-
 def _iteration_record(k: int, fun: _Journaled, rec: dict) -> dict:
     z = np.asarray(rec["z"])
     g = np.asarray(rec["grad"])
@@ -307,7 +293,7 @@ def _optimize(store: RunStore, progress) -> dict:
         last_iterate[0] = fun.origin = np.array(intermediate_result.x)
         log(fun.record(last_iterate[0]))
 
-    z_start, restarts, segment_L = z0, 0, first["L"]
+    z_start, restarts = z0, 0
     while True:
         res = minimize(fun, z_start, jac=True, method="L-BFGS-B", bounds=[(0.0, 1.0)] * len(z0), callback=callback,
                        options={"maxiter": options.max_iter - iteration[0], "ftol": options.ftol,
@@ -317,27 +303,17 @@ def _optimize(store: RunStore, progress) -> dict:
             final = fun.record(last_iterate[0])
         best = min((r for r in fun.records if r["status"] == "ok"), key=lambda r: r["L"])
         gain = (final["L"] - best["L"]) / max(abs(final["L"]), abs(best["L"]), fun.scale)
-        if restarts >= options.max_restarts or iteration[0] >= options.max_iter:
+        if gain <= options.ftol or restarts >= options.max_restarts or iteration[0] >= options.max_iter:
             break
-        if gain > options.ftol:
-            # A line search discarded a clearly better trial point (its Armijo test used a slope made huge
-            # by a near-singular chain): restart L-BFGS-B there, with a fresh memory, as the next iterate.
-            restarts += 1
-            progress(f"    restart {restarts} from evaluation {best['n']} (L {best['L']:.6g}; L-BFGS-B ended at "
-                     f"{final['L']:.6g}: {res.message})")
-            z_start = np.asarray(best["z"])
-            iteration[0] += 1
-            last_iterate[0] = fun.origin = z_start
-            log(best)
-        elif options.restart_stalled and _stalled(res, final, segment_L, fun, options):
-            restarts += 1
-            progress(f"    restart {restarts} where L-BFGS-B stalled (L {final['L']:.6g}, projected gradient "
-                     f"{_projected_inf(final, fun):.3g}: {res.message})")
-            z_start = np.asarray(final["z"])
-            last_iterate[0] = fun.origin = z_start
-        else:
-            break
-        segment_L = fun.record(z_start)["L"]
+        # A line search discarded a clearly better trial point (its Armijo test used a slope made huge
+        # by a near-singular chain): restart L-BFGS-B there, with a fresh memory, as the next iterate.
+        restarts += 1
+        progress(f"    restart {restarts} from evaluation {best['n']} (L {best['L']:.6g}; L-BFGS-B ended at "
+                 f"{final['L']:.6g}: {res.message})")
+        z_start = np.asarray(best["z"])
+        iteration[0] += 1
+        last_iterate[0] = fun.origin = z_start
+        log(best)
     if fun.replayed < len(fun.journal):
         raise RunError(f"{store.path}: the optimizer finished after {fun.replayed} of the journal's "
                        f"{len(fun.journal)} evaluations: the journal belongs to a different run")
