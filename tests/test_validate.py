@@ -272,5 +272,5 @@ def test_table_ii_designs_run_all_tasks_in_mujoco(run):
 def test_initial_designs_run_all_tasks_in_mujoco(preset):
     """The Table II initial designs (exact parallelograms, with their guides) on all four tasks,
     loops closed to 2 mm (measured ≤ 0.061 mm). (The optimized V3-SMAV+ opens its loops by
-    3.0 mm in POWER TROT, near its torque limit: reported in docs/results.md, not asserted.)"""
+    2.6 mm in POWER TROT: reported in docs/results.md, not asserted.)"""
     _runs_all_tasks(*_design("dog-v3", preset), preset, loop_tol=LOOP_TOL)
