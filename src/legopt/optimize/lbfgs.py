@@ -143,7 +143,7 @@ class _Journaled:
     def __init__(self, obj, mode, store: RunStore, progress, refused_step=None):
         self.obj, self.mode, self.store, self.progress = obj, mode, store, progress
         self.refused_step = refused_step
-        self.origin = None  # the iterate the current line search starts from (set by _optimize)
+        self.origin = None  # the last iterate: where the current line search starts (set by _optimize)
         lo, hi = obj.robot.bounds()
         idx = [obj.robot.names.index(n) for n in obj.free]
         self.lo, self.hi = lo[idx], hi[idx]
@@ -236,12 +236,10 @@ def _projected_inf(rec: dict, fun: _Journaled) -> float:
 
 
 def _iteration_record(k: int, fun: _Journaled, rec: dict) -> dict:
-    z = np.asarray(rec["z"])
     g = np.asarray(rec["grad"])
-    gz = g * fun.span / fun.scale
     return {"iter": k, **_summary(rec), "grad_norm": float(np.linalg.norm(g)),  # physical units (m, rad)
-            "grad_norm_scaled": float(np.linalg.norm(gz)),
-            "projected_grad_scaled_inf": float(np.abs(projected_gradient(z, gz)).max(initial=0.0)),
+            "grad_norm_scaled": float(np.linalg.norm(g * fun.span / fun.scale)),
+            "projected_grad_scaled_inf": _projected_inf(rec, fun),
             "evaluations": len(fun.records), "rejected": sum(r["status"] != "ok" for r in fun.records),
             "elapsed_s": fun.elapsed()}
 
@@ -286,12 +284,10 @@ def _optimize(store: RunStore, progress) -> dict:
 
     log(first)
 
-    last_iterate = [z0]
-
     def callback(intermediate_result):
         iteration[0] += 1
-        last_iterate[0] = fun.origin = np.array(intermediate_result.x)
-        log(fun.record(last_iterate[0]))
+        fun.origin = np.array(intermediate_result.x)
+        log(fun.record(fun.origin))
 
     z_start, restarts = z0, 0
     while True:
@@ -300,7 +296,7 @@ def _optimize(store: RunStore, progress) -> dict:
                                 "gtol": options.gtol, "maxcor": options.maxcor, "maxls": options.maxls})
         final = fun.record(res.x)
         if final["status"] != "ok":  # never report a refused point: fall back to the last accepted iterate
-            final = fun.record(last_iterate[0])
+            final = fun.record(fun.origin)
         best = min((r for r in fun.records if r["status"] == "ok"), key=lambda r: r["L"])
         gain = (final["L"] - best["L"]) / max(abs(final["L"]), abs(best["L"]), fun.scale)
         if gain <= options.ftol or restarts >= options.max_restarts or iteration[0] >= options.max_iter:
@@ -312,7 +308,7 @@ def _optimize(store: RunStore, progress) -> dict:
                  f"{final['L']:.6g}: {res.message})")
         z_start = np.asarray(best["z"])
         iteration[0] += 1
-        last_iterate[0] = fun.origin = z_start
+        fun.origin = z_start
         log(best)
     if fun.replayed < len(fun.journal):
         raise RunError(f"{store.path}: the optimizer finished after {fun.replayed} of the journal's "
