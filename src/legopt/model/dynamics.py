@@ -1,14 +1,26 @@
-"""Floating-base rigid-body dynamics in JAX: FK, site Jacobians, J̇u, CRBA, RNEA.
+"""Floating-base rigid-body dynamics in JAX: FK, body and site Jacobians, J̇u, M, h, RNEA.
 
-Recursions run in body coordinates (Featherstone, RBDA ch. 5–6). The base velocity
-u[:6] = (v_world, ω_body) is MuJoCo's free-joint convention, so the base "joint" has
+Recursions run in body coordinates (Featherstone, RBDA ch. 5–6), one tree level at a time:
+the bodies at depth d are a batch whose parents are all at depth d − 1, so a recursion costs
+a few batched ops per level (Dog V3: 4 levels) instead of a few ops per body (20). The base
+velocity u[:6] = (v_world, ω_body) is MuJoCo's free-joint convention, so the base "joint" has
 the q-dependent motion subspace S₀ = [[0, I], [Rᵀ, 0]] (rows ω; v), and its bias
 acceleration c₀ = (0, −ω × v_body) comes from differentiating v_body = Rᵀ v_world.
-The Python loops over bodies unroll at trace time (static topology).
+
+With the body Jacobians J_i (v_i = J_i u, body coordinates), the joint-space terms are sums
+over bodies (RBDA §6.2; the CRBA and the RNEA's backward pass evaluate the same sums):
+
+    M = Σ_i J_iᵀ I_i J_i,    h = Σ_i J_iᵀ (I_i a_i⁰ + v_i ×* I_i v_i),
+
+a_i⁰ the acceleration of body i at u̇ = 0 under gravity. A body's Jacobian is kept in its
+branch's columns only (the base and its leg, `_branch_columns`): the sums then cost a third of
+the dense ones, which matters most in the adjoint. `rnea` keeps the recursive Newton–Euler
+form, so it checks M and h independently.
 """
 
 from __future__ import annotations
 
+from functools import lru_cache
 from typing import NamedTuple
 
 import jax.numpy as jnp
@@ -23,40 +35,114 @@ GRAVITY = 9.81
 class Kinematics(NamedTuple):
     R: jnp.ndarray  # (nb, 3, 3) body orientations in the world
     p: jnp.ndarray  # (nb, 3) body origins in the world
-    X: tuple  # per body, 6x6 transform parent → body (X[0] unused)
-    S0: jnp.ndarray  # (6, 6) motion subspace of the base
-    v: tuple  # per body, spatial velocity (body coordinates)
-    a_bias: tuple  # per body, spatial acceleration at u̇ = 0, no gravity
+    X: jnp.ndarray  # (nb, 6, 6) transform parent → body (X[0] = I, unused)
+    J: jnp.ndarray  # (nb, 6, width) body Jacobians in branch layout (_branch_columns), body coordinates
+    v: jnp.ndarray  # (nb, 6) spatial velocities, body coordinates
+    a_bias: jnp.ndarray  # (nb, 6) spatial accelerations at u̇ = 0, no gravity
 
 
-def _hinge(topo: Topology, i: int):
-    return jnp.concatenate([jnp.asarray(topo.axes[i]), jnp.zeros(3)])
+class _Levels(NamedTuple):
+    """The tree by depth: per level ≥ 1, its bodies and their parents' positions in the level above."""
+
+    bodies: tuple[np.ndarray, ...]
+    parents: tuple[np.ndarray, ...]  # their parents' body indices
+    parent_slot: tuple[np.ndarray, ...]  # their parents' rows in the level above
+    order: np.ndarray  # body i's row in the level-by-level concatenation
+
+
+@lru_cache(maxsize=None)
+def _levels(topo: Topology) -> _Levels:
+    depth = [0]
+    for i in range(1, topo.nb):
+        depth.append(depth[topo.parents[i]] + 1)
+    levels = [np.array([i for i in range(topo.nb) if depth[i] == d]) for d in range(max(depth) + 1)]
+    slot = {int(b): k for lv in levels for k, b in enumerate(lv)}
+    order = np.argsort(np.concatenate(levels))
+    parents = tuple(np.asarray(topo.parents)[lv] for lv in levels[1:])
+    return _Levels(tuple(levels[1:]), parents, tuple(np.array([slot[b] for b in par]) for par in parents), order)
+
+
+@lru_cache(maxsize=None)
+def _branch_columns(topo: Topology) -> np.ndarray:
+    """(nb, 6 + n_max) velocity index of each column of a body's Jacobian, padded with nv.
+
+    A body moves only with the base and the hinges of its own branch (the subtree of a
+    child of the base: a leg), so its Jacobian keeps those columns only (branch-induced
+    sparsity, RBDA §6.5): the base's 6, then its branch's hinges in tree order. A child
+    of the base and its descendants share one layout, so the recursion J_i = X_i J_λ + s_i
+    needs no re-indexing; the base's own Jacobian [S₀ 0] fits every layout.
+    """
+    roots = [i for i in range(1, topo.nb) if topo.parents[i] == 0]
+    branch = {r: sorted(topo.subtree(r)) for r in roots}
+    width = 6 + max((len(b) for b in branch.values()), default=0)
+    cols = np.full((topo.nb, width), topo.nv)
+    cols[:, :6] = np.arange(6)
+    for i in range(1, topo.nb):
+        members = next(b for b in branch.values() if i in b)
+        cols[i, 6 : 6 + len(members)] = 5 + np.array(members)
+    return cols
+
+
+@lru_cache(maxsize=None)
+def _hinge_constants(topo: Topology):
+    """Per body: the hinge's motion subspace s = (axis; 0) (nb, 6), and s placed in its own
+    column of the branch layout (nb, 6, width); row 0 (the base) is zero."""
+    cols = _branch_columns(topo)
+    s = np.zeros((topo.nb, 6))
+    own = np.zeros((topo.nb, 6, cols.shape[1]))
+    for i in range(1, topo.nb):
+        s[i, :3] = topo.axes[i]
+        own[i, :, list(cols[i]).index(5 + i)] = s[i]
+    return s, own
+
+
+def _joint_transforms(topo: Topology, geom: Geometry, q):
+    """Rotations parent → body (nb, 3, 3) and Plücker transforms X (nb, 6, 6), all hinges at once."""
+    axes = np.array(topo.axes, dtype=float)
+    Rrel = sp.rot_axis(axes, jnp.concatenate([jnp.zeros(1), q[7:]]))
+    return Rrel, sp.xform(jnp.swapaxes(Rrel, 1, 2), joint_positions(geom))
+
+
+def _by_body(topo: Topology, per_level):
+    """The rows of each level (the base's first), in body order."""
+    return jnp.concatenate(per_level)[_levels(topo).order]
 
 
 def kinematics(topo: Topology, geom: Geometry, q, u=None) -> Kinematics:
-    """Positions, transforms, velocities and bias accelerations of every body."""
+    """Positions, transforms, Jacobians, velocities and bias accelerations of every body."""
     nv = topo.nv
     u = jnp.zeros(nv) if u is None else u
+    lv = _levels(topo)
+    cols = _branch_columns(topo)
+    s, own = _hinge_constants(topo)
     r_joint = joint_positions(geom)
+    Rrel, X = _joint_transforms(topo, geom, q)
+    qd = jnp.concatenate([jnp.zeros(1), u[6:]])
+    u_branch = jnp.concatenate([u, jnp.zeros(1)])[cols]  # (nb, width): u in each body's layout
+
     R0 = sp.quat_to_rot(q[3:7] / jnp.linalg.norm(q[3:7]))
     S0 = jnp.block([[jnp.zeros((3, 3)), jnp.eye(3)], [R0.T, jnp.zeros((3, 3))]])
+    J0 = jnp.concatenate([S0, jnp.zeros((6, cols.shape[1] - 6))], axis=1)
     v0 = S0 @ u[:6]
     a0 = jnp.concatenate([jnp.zeros(3), -jnp.cross(v0[:3], v0[3:])])
 
-    Rs, ps, Xs, vs, accs = [R0], [q[:3]], [jnp.eye(6)], [v0], [a0]
-    for i in range(1, topo.nb):
-        lam = topo.parents[i]
-        Rrel = sp.rot_axis(topo.axes[i], q[6 + i])
-        X = sp.xform(Rrel.T, r_joint[i])
-        s = _hinge(topo, i)
-        qd = u[5 + i]
-        vi = X @ vs[lam] + s * qd
-        Rs.append(Rs[lam] @ Rrel)
-        ps.append(ps[lam] + Rs[lam] @ r_joint[i])
-        Xs.append(X)
-        vs.append(vi)
-        accs.append(X @ accs[lam] + sp.crm(vi) @ (s * qd))
-    return Kinematics(jnp.stack(Rs), jnp.stack(ps), tuple(Xs), S0, tuple(vs), tuple(accs))
+    R, p, J, v, a = [R0[None]], [q[None, :3]], [J0[None]], [v0[None]], [a0[None]]
+    for bodies, par in zip(lv.bodies, lv.parent_slot):
+        Rp = R[-1][par]
+        R.append(Rp @ Rrel[bodies])
+        p.append(p[-1][par] + jnp.einsum("kij,kj->ki", Rp, r_joint[bodies]))
+        J.append(X[bodies] @ J[-1][par] + own[bodies])
+        v.append(jnp.einsum("kij,kj->ki", J[-1], u_branch[bodies]))
+        # a_i = X_i a_λ + v_i × s_i q̇_i (the hinge's own rate: its velocity-product term)
+        a.append(jnp.einsum("kij,kj->ki", X[bodies], a[-1][par]) + sp.cross_motion(v[-1], s[bodies] * qd[bodies, None]))
+    return Kinematics(*(_by_body(topo, x) for x in (R, p)), X, *(_by_body(topo, x) for x in (J, v, a)))
+
+
+def _expand(topo: Topology, local, idx):
+    """Sum the branch-layout entries `local` into velocity space at the static indices `idx`
+    (both shaped alike; the padding index nv is dropped)."""
+    out = jnp.zeros((topo.nv + 1,) * len(idx)).at[idx].add(local)
+    return out[(slice(0, topo.nv),) * len(idx)]
 
 
 def site_positions(topo: Topology, geom: Geometry, q, kin: Kinematics | None = None):
@@ -70,105 +156,80 @@ def site_positions(topo: Topology, geom: Geometry, q, kin: Kinematics | None = N
 def site_jacobians(topo: Topology, geom: Geometry, kin: Kinematics, sites):
     """World-frame translational Jacobians (k, 3, nv) of the given site indices.
 
-    Column by column in the world (no body Jacobians): the base's linear velocity moves the
-    site 1:1, its body-frame ω by −[x − p₀]× R₀, and each ancestor hinge j by a_j × (x − p_j)
-    with a_j its world axis. All columns go in with one scatter.
+    A site at r in body b moves with v_b + ω_b × r (body coordinates), turned into the world by R_b.
     """
-    r = site_positions_local(geom)
-    axes = jnp.asarray(np.array(topo.axes, dtype=float))
-    rows, cols, vals = [], [], []
-    for k, s in enumerate(sites):
-        b = topo.site_bodies[s]
-        x = kin.p[b] + kin.R[b] @ r[s]
-        anc = np.array(topo.ancestors(b)[:-1], dtype=int)  # hinged ancestors, the base excluded
-        base = jnp.concatenate([jnp.eye(3), -sp.skew(x - kin.p[0]) @ kin.R[0]], axis=1)  # (3, 6)
-        a = jnp.einsum("jab,jb->ja", kin.R[anc], axes[anc])  # (n_anc, 3) world hinge axes
-        hinge = jnp.cross(a, x - kin.p[anc]).T  # (3, n_anc)
-        dof = np.concatenate([np.arange(6), 5 + anc])
-        rows.append(np.repeat(3 * k + np.arange(3), len(dof)))
-        cols.append(np.tile(dof, 3))
-        vals.append(jnp.concatenate([base, hinge], axis=1).reshape(-1))
-    idx = (np.concatenate(rows), np.concatenate(cols))
-    J = jnp.zeros((3 * len(sites), topo.nv)).at[idx].set(jnp.concatenate(vals), unique_indices=True)
-    return J.reshape(len(sites), 3, topo.nv)
+    b = np.array([topo.site_bodies[s] for s in sites])
+    r = site_positions_local(geom)[np.array(sites)]
+    Jb = kin.J[b]
+    local = kin.R[b] @ (Jb[:, 3:] - sp.skew(r) @ Jb[:, :3])  # (k, 3, width)
+    cols = _branch_columns(topo)[b]
+    k, n = len(sites), topo.nv
+    out = jnp.zeros((k, 3, n + 1)).at[np.arange(k)[:, None, None], np.arange(3)[None, :, None], cols[:, None, :]].add(local)
+    return out[:, :, :n]
 
 
 def site_bias_accelerations(topo: Topology, geom: Geometry, kin: Kinematics, sites):
     """J̇u of the given sites, (k, 3): their world acceleration at u̇ = 0."""
-    r = site_positions_local(geom)
-    out = []
-    for s in sites:
-        b = topo.site_bodies[s]
-        w, v = kin.v[b][:3], kin.v[b][3:]
-        al, a = kin.a_bias[b][:3], kin.a_bias[b][3:]
-        out.append(kin.R[b] @ (a + jnp.cross(al, r[s]) + jnp.cross(w, v + jnp.cross(w, r[s]))))
-    return jnp.stack(out)
+    b = np.array([topo.site_bodies[s] for s in sites])
+    r = site_positions_local(geom)[np.array(sites)]
+    w, v = kin.v[b, :3], kin.v[b, 3:]
+    al, a = kin.a_bias[b, :3], kin.a_bias[b, 3:]
+    acc = a + jnp.cross(al, r) + jnp.cross(w, v + jnp.cross(w, r))
+    return jnp.einsum("kij,kj->ki", kin.R[b], acc)
 
 
-def _inertias(topo: Topology, geom: Geometry):
-    return [sp.spatial_inertia(geom.mass[i], geom.com[i], geom.inertia[i]) for i in range(topo.nb)]
+def spatial_inertias(geom: Geometry):
+    """(nb, 6, 6) spatial inertias at the body origins."""
+    return sp.spatial_inertia(geom.mass, geom.com, geom.inertia)
+
+
+def _gravity(kin: Kinematics):
+    """Gravity as a fictitious upward acceleration (Featherstone's trick), in each body's frame, (nb, 6)."""
+    up = jnp.einsum("kji,j->ki", kin.R, jnp.array([0.0, 0.0, GRAVITY]))
+    return jnp.concatenate([jnp.zeros_like(up), up], 1)
 
 
 def rnea(topo: Topology, geom: Geometry, q, u, udot, gravity: bool = True, kin: Kinematics | None = None):
-    """Inverse dynamics: generalized forces M(q)u̇ + h(q,u) (gravity optional)."""
+    """Inverse dynamics M(q)u̇ + h(q,u) (gravity optional) by the recursive Newton–Euler algorithm."""
     kin = kinematics(topo, geom, q, u) if kin is None else kin
-    I = _inertias(topo, geom)
+    lv = _levels(topo)
+    s, _ = _hinge_constants(topo)
+    I = spatial_inertias(geom)
     R0 = kin.R[0]
-    # Gravity enters as a fictitious upward acceleration of the base (Featherstone's trick).
+    S0 = kin.J[0, :, :6]
     g = jnp.concatenate([jnp.zeros(3), R0.T @ jnp.array([0.0, 0.0, GRAVITY])]) if gravity else jnp.zeros(6)
-    a = [kin.a_bias[0] + kin.S0 @ udot[:6] + g]
-    for i in range(1, topo.nb):
+    qdd = jnp.concatenate([jnp.zeros(1), udot[6:]])
+    a = [(kin.a_bias[0] + S0 @ udot[:6] + g)[None]]
+    for bodies, parents, par in zip(lv.bodies, lv.parents, lv.parent_slot):
+        X = kin.X[bodies]
         # a_bias[i] − X a_bias[λ] is the velocity-product term v_i × S_i q̇_i of the recursion.
-        lam = topo.parents[i]
-        a.append(kin.X[i] @ a[lam] + (kin.a_bias[i] - kin.X[i] @ kin.a_bias[lam]) + _hinge(topo, i) * udot[5 + i])
-    f = [I[i] @ a[i] + sp.crf(kin.v[i]) @ (I[i] @ kin.v[i]) for i in range(topo.nb)]
-    tau = [None] * topo.nb
-    for i in range(topo.nb - 1, 0, -1):
-        tau[i] = _hinge(topo, i) @ f[i]
-        f[topo.parents[i]] = f[topo.parents[i]] + kin.X[i].T @ f[i]
-    return jnp.concatenate([kin.S0.T @ f[0], jnp.stack(tau[1:])])
+        vp = kin.a_bias[bodies] - jnp.einsum("kij,kj->ki", X, kin.a_bias[parents])
+        a.append(jnp.einsum("kij,kj->ki", X, a[-1][par]) + vp + s[bodies] * qdd[bodies, None])
+    a = _by_body(topo, a)
+    Iv = jnp.einsum("kij,kj->ki", I, kin.v)
+    f = jnp.einsum("kij,kj->ki", I, a) + sp.cross_force(kin.v, Iv)
+    # backward pass, deepest level first: f_λ += X_iᵀ f_i
+    for bodies, parents in zip(reversed(lv.bodies), reversed(lv.parents)):
+        f = f.at[parents].add(jnp.einsum("kji,kj->ki", kin.X[bodies], f[bodies]))
+    tau = jnp.einsum("ki,ki->k", s[1:], f[1:])
+    return jnp.concatenate([S0.T @ f[0], tau])
 
 
 def bias_forces(topo: Topology, geom: Geometry, q, u, kin: Kinematics | None = None):
-    """h(q, u): Coriolis, centrifugal and gravity forces (MuJoCo's qfrc_bias)."""
-    return rnea(topo, geom, q, u, jnp.zeros(topo.nv), gravity=True, kin=kin)
+    """h(q, u): Coriolis, centrifugal and gravity forces (MuJoCo's qfrc_bias), Σ_i J_iᵀ f_i."""
+    kin = kinematics(topo, geom, q, u) if kin is None else kin
+    I = spatial_inertias(geom)
+    Iv = jnp.einsum("kij,kj->ki", I, kin.v)
+    f = jnp.einsum("kij,kj->ki", I, kin.a_bias + _gravity(kin)) + sp.cross_force(kin.v, Iv)
+    return _expand(topo, jnp.einsum("kin,ki->kn", kin.J, f), (_branch_columns(topo),))
 
 
 def mass_matrix(topo: Topology, geom: Geometry, q, kin: Kinematics | None = None):
-    """M(q) by the composite-rigid-body algorithm."""
+    """M(q) = Σ_i J_iᵀ I_i J_i (the composite-rigid-body sum, in one contraction)."""
     kin = kinematics(topo, geom, q) if kin is None else kin
-    Ic = _inertias(topo, geom)
-    for i in range(topo.nb - 1, 0, -1):
-        Ic[topo.parents[i]] = Ic[topo.parents[i]] + kin.X[i].T @ Ic[i] @ kin.X[i]
-
-    def dofs(i):
-        return slice(0, 6) if i == 0 else slice(5 + i, 6 + i)
-
-    def subspace(i):
-        return kin.S0 if i == 0 else _hinge(topo, i)[:, None]
-
-    # Blocks (j, i) for each body i and each of its ancestors j, gathered and set in one scatter
-    # (one .at[].set per block made ~170 full-matrix updates, costly in the adjoint).
-    rows, cols, vals = [], [], []
-
-    def put(j, i, blk):
-        rj, ci = np.arange(topo.nv)[dofs(j)], np.arange(topo.nv)[dofs(i)]
-        rows.append(np.repeat(rj, len(ci)))
-        cols.append(np.tile(ci, len(rj)))
-        vals.append(blk.reshape(-1))
-
-    for i in range(topo.nb):
-        F = Ic[i] @ subspace(i)
-        put(i, i, subspace(i).T @ F)
-        j = i
-        while topo.parents[j] >= 0:
-            F = kin.X[j].T @ F
-            j = topo.parents[j]
-            blk = subspace(j).T @ F
-            put(j, i, blk)
-            put(i, j, blk.T)
-    idx = (np.concatenate(rows), np.concatenate(cols))
-    return jnp.zeros((topo.nv, topo.nv)).at[idx].set(jnp.concatenate(vals), unique_indices=True)
+    K = jnp.swapaxes(kin.J, 1, 2) @ (spatial_inertias(geom) @ kin.J)  # (nb, width, width)
+    cols = _branch_columns(topo)
+    return _expand(topo, K, (cols[:, :, None], cols[:, None, :]))
 
 
 def integrate(q, u, dt):

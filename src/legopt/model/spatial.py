@@ -11,39 +11,45 @@ import jax.numpy as jnp
 
 
 def skew(v):
-    """[v]× such that skew(v) @ w == cross(v, w)."""
-    x, y, z = v[0], v[1], v[2]
+    """[v]× such that skew(v) @ w == cross(v, w); batched over leading axes, (…, 3) → (…, 3, 3)."""
+    x, y, z = v[..., 0], v[..., 1], v[..., 2]
     o = jnp.zeros_like(x)
-    return jnp.array([[o, -z, y], [z, o, -x], [-y, x, o]])
+    return jnp.stack([jnp.stack([o, -z, y], -1), jnp.stack([z, o, -x], -1), jnp.stack([-y, x, o], -1)], -2)
 
 
 def rot_axis(axis, angle):
-    """Rotation matrix of `angle` about the unit vector `axis` (Rodrigues)."""
+    """Rotation matrices of `angle` (…) about the unit vectors `axis` (…, 3) (Rodrigues)."""
     k = skew(jnp.asarray(axis, dtype=jnp.result_type(angle, float)))
+    angle = jnp.asarray(angle)[..., None, None]
     return jnp.eye(3) + jnp.sin(angle) * k + (1.0 - jnp.cos(angle)) * (k @ k)
 
 
 def xform(E, r):
-    """Plücker motion transform for rotation E (A→B coordinates) and translation r (in A)."""
-    z = jnp.zeros((3, 3))
-    return jnp.block([[E, z], [-E @ skew(r), E]])
+    """Plücker motion transforms (…, 6, 6) for rotations E (A→B coordinates) and translations r (in A)."""
+    z = jnp.zeros_like(E)
+    return jnp.concatenate([jnp.concatenate([E, z], -1), jnp.concatenate([-E @ skew(r), E], -1)], -2)
 
 
-def crm(v):
-    """Motion cross product v×."""
-    w, u = skew(v[:3]), skew(v[3:])
-    return jnp.block([[w, jnp.zeros((3, 3))], [u, w]])
+def cross_motion(v, m):
+    """v × m for spatial motion vectors (…, 6)."""
+    w, lin = v[..., :3], v[..., 3:]
+    return jnp.concatenate([jnp.cross(w, m[..., :3]), jnp.cross(lin, m[..., :3]) + jnp.cross(w, m[..., 3:])], -1)
 
 
-def crf(v):
-    """Force cross product v×* = -crm(v)ᵀ."""
-    return -crm(v).T
+def cross_force(v, f):
+    """v ×* f for a spatial velocity v and force f (…, 6)."""
+    w, lin = v[..., :3], v[..., 3:]
+    return jnp.concatenate([jnp.cross(w, f[..., :3]) + jnp.cross(lin, f[..., 3:]), jnp.cross(w, f[..., 3:])], -1)
 
 
 def spatial_inertia(mass, com, inertia_com):
-    """6x6 spatial inertia at the body origin from mass, centre of mass and rotational inertia about it."""
+    """6x6 spatial inertias (…, 6, 6) at the body origins from mass (…), centre of mass (…, 3)
+    and rotational inertia about it (…, 3, 3)."""
     c = skew(com)
-    return jnp.block([[inertia_com + mass * c @ c.T, mass * c], [mass * c.T, mass * jnp.eye(3)]])
+    ct = jnp.swapaxes(c, -1, -2)
+    m = jnp.asarray(mass)[..., None, None]
+    top = jnp.concatenate([inertia_com + m * c @ ct, m * c], -1)
+    return jnp.concatenate([top, jnp.concatenate([m * ct, m * jnp.eye(3)], -1)], -2)
 
 
 def quat_to_rot(quat):
