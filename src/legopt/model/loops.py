@@ -15,6 +15,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import lru_cache
+from typing import NamedTuple
 
 import jax.numpy as jnp
 import numpy as np
@@ -73,45 +74,57 @@ def loop_terms(topo: Topology) -> tuple[LoopTerms, ...]:
     return tuple(out)
 
 
-def _angles_lengths(t: LoopTerms, geom: Geometry, q):
-    polar = jnp.stack([geom.site_polar[i] if s else geom.joint_polar[i] for s, i in zip(t.is_site, t.index)])
-    # A link walked backwards is the same vector turned by π: lengths stay positive, as in eq. 3.
-    theta = polar[:, 1] + jnp.where(jnp.asarray(t.sign) < 0, jnp.pi, 0.0)
-    alpha = jnp.asarray(t.theta_rows) @ q[7:] + theta
-    return alpha, polar[:, 0]
+class _Padded(NamedTuple):
+    """All loops' terms in one padded set (L loops × T terms), so each quantity is one op for all loops."""
+
+    theta_rows: np.ndarray  # (L, T, nj)
+    polar_index: np.ndarray  # (L, T) row of the term's polar in [site_polar; joint_polar]
+    offset: np.ndarray  # (L, T) π for a link walked backwards (lengths stay positive, as in eq. 3)
+    used: np.ndarray  # (L, T) 1 for a real term, 0 for padding (ℓ = 0)
+
+
+@lru_cache(maxsize=None)
+def _padded(topo: Topology) -> _Padded:
+    terms = loop_terms(topo)
+    L, T, ns = len(terms), max((len(t.sign) for t in terms), default=0), len(topo.site_names)
+    out = _Padded(np.zeros((L, T, topo.nj)), np.zeros((L, T), int), np.zeros((L, T)), np.zeros((L, T)))
+    for k, t in enumerate(terms):
+        n = len(t.sign)
+        out.theta_rows[k, :n] = t.theta_rows
+        out.polar_index[k, :n] = [i if site else ns + i for site, i in zip(t.is_site, t.index)]
+        out.offset[k, :n] = np.where(t.sign < 0, np.pi, 0.0)
+        out.used[k, :n] = 1.0
+    return out
+
+
+def _terms(topo: Topology, geom: Geometry, q):
+    """Absolute angles α = Θq + θ and lengths ℓ of every term, (L, T) each."""
+    pad = _padded(topo)
+    polar = jnp.concatenate([geom.site_polar, geom.joint_polar])[pad.polar_index]
+    alpha = jnp.einsum("ltj,j->lt", pad.theta_rows, q[7:]) + polar[..., 1] + pad.offset
+    return alpha, polar[..., 0] * pad.used
 
 
 def closure(topo: Topology, geom: Geometry, q):
     """f_CKC for every loop, (n_loops, 2), in metres: the gap between its sites in the leg's (x, z) plane."""
-    out = []
-    for t in loop_terms(topo):
-        alpha, ell = _angles_lengths(t, geom, q)
-        out.append(jnp.stack([jnp.cos(alpha) @ ell, jnp.sin(alpha) @ ell]))
-    return jnp.stack(out) if out else jnp.zeros((0, 2))
+    alpha, ell = _terms(topo, geom, q)
+    return jnp.stack([jnp.sum(jnp.cos(alpha) * ell, -1), jnp.sum(jnp.sin(alpha) * ell, -1)], -1)
 
 
 def loop_jacobian(topo: Topology, geom: Geometry, q):
     """J_CKC, (2·n_loops, nv): rows (x, z) of each loop; the base columns are zero."""
-    rows = []
-    for t in loop_terms(topo):
-        alpha, ell = _angles_lengths(t, geom, q)
-        Th = jnp.asarray(t.theta_rows)
-        jx = (-jnp.sin(alpha) * ell) @ Th
-        jz = (jnp.cos(alpha) * ell) @ Th
-        rows += [jx, jz]
-    if not rows:
-        return jnp.zeros((0, topo.nv))
-    return jnp.concatenate([jnp.zeros((len(rows), 6)), jnp.stack(rows)], axis=1)
+    alpha, ell = _terms(topo, geom, q)
+    Th = _padded(topo).theta_rows
+    rows = jnp.stack([jnp.einsum("lt,ltj->lj", -jnp.sin(alpha) * ell, Th),
+                      jnp.einsum("lt,ltj->lj", jnp.cos(alpha) * ell, Th)], 1).reshape(-1, topo.nj)
+    return jnp.concatenate([jnp.zeros((rows.shape[0], 6)), rows], axis=1)
 
 
 def loop_bias(topo: Topology, geom: Geometry, q, u):
     """J̇_CKC u, (2·n_loops,)."""
-    out = []
-    for t in loop_terms(topo):
-        alpha, ell = _angles_lengths(t, geom, q)
-        rate2 = (jnp.asarray(t.theta_rows) @ u[6:]) ** 2
-        out += [-(jnp.cos(alpha) * ell) @ rate2, -(jnp.sin(alpha) * ell) @ rate2]
-    return jnp.stack(out) if out else jnp.zeros((0,))
+    alpha, ell = _terms(topo, geom, q)
+    rate2 = jnp.einsum("ltj,j->lt", _padded(topo).theta_rows, u[6:]) ** 2
+    return -jnp.stack([jnp.sum(jnp.cos(alpha) * ell * rate2, -1), jnp.sum(jnp.sin(alpha) * ell * rate2, -1)], 1).reshape(-1)
 
 
 def baumgarte_rhs(topo: Topology, geom: Geometry, q, u, alpha=BAUMGARTE_ALPHA, beta=BAUMGARTE_BETA, jdu_weight=1.0):
@@ -126,15 +139,13 @@ def baumgarte_rhs(topo: Topology, geom: Geometry, q, u, alpha=BAUMGARTE_ALPHA, b
 
 def condition_numbers(topo: Topology, geom: Geometry, q):
     """Condition number σ_max/σ_min of each loop's 2×nv Jacobian (closed form via the 2×2 Gram matrix)."""
-    J = loop_jacobian(topo, geom, q)
-    out = [_cond_2rows(J[2 * k : 2 * k + 2]) for k in range(len(topo.loops))]
-    return jnp.stack(out) if out else jnp.zeros((0,))
+    return _cond_2rows(loop_jacobian(topo, geom, q).reshape(len(topo.loops), 2, topo.nv))
 
 
 def _cond_2rows(Jk):
-    """σ_max/σ_min of a 2×n matrix in closed form (eigenvalues of the 2×2 Gram matrix)."""
-    G = Jk @ Jk.T
-    tr, det = G[0, 0] + G[1, 1], G[0, 0] * G[1, 1] - G[0, 1] * G[1, 0]
+    """σ_max/σ_min of 2×n matrices (…, 2, n) in closed form (eigenvalues of the 2×2 Gram matrix)."""
+    G = Jk @ jnp.swapaxes(Jk, -1, -2)
+    tr, det = G[..., 0, 0] + G[..., 1, 1], G[..., 0, 0] * G[..., 1, 1] - G[..., 0, 1] * G[..., 1, 0]
     disc = jnp.sqrt(jnp.maximum(tr * tr - 4.0 * det, 1e-300))  # floor: a finite slope at κ = 1
     lam_max = 0.5 * (tr + disc)
     return lam_max / jnp.sqrt(jnp.maximum(det, 1e-300))  # √(λmax/λmin) with λmin = det/λmax: no cancellation
@@ -164,8 +175,8 @@ def passive_condition_numbers(topo: Topology, geom: Geometry, q):
     and coupler collinear) and flat parallelograms. The full J_CKC stays well conditioned at
     a dead point (its actuated columns keep it full rank), so the barrier uses this one.
     """
-    J = loop_jacobian(topo, geom, q)
-    out = []
-    for k, cols in enumerate(passive_columns(topo)):
-        out.append(_cond_2rows(J[2 * k : 2 * k + 2][:, jnp.array(cols)]))
-    return jnp.stack(out) if out else jnp.zeros((0,))
+    if not topo.loops:
+        return jnp.zeros((0,))
+    J = loop_jacobian(topo, geom, q).reshape(len(topo.loops), 2, topo.nv)
+    cols = np.array(passive_columns(topo))  # (L, 2)
+    return _cond_2rows(J[np.arange(len(cols))[:, None, None], np.arange(2)[None, :, None], cols[:, None, :]])
