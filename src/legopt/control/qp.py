@@ -48,12 +48,16 @@ from typing import NamedTuple
 import jax
 import jax.numpy as jnp
 import numpy as np
+from jax.ad_checkpoint import checkpoint_name
 from jax.scipy.linalg import cho_solve, solve_triangular
 
 Array = jax.Array
 
 _STEP_TO_BOUNDARY = 0.99
 _STEP_TOL = 1e-10  # early stop: relative size of the last full Newton step
+# The name of the solution and its factors in the derivative rule: a `jax.checkpoint` that
+# saves it (rollout.simulate) differentiates the solve without rerunning its iterations.
+SOLUTION_NAME = "qp_solution"
 
 
 class QPError(RuntimeError):
@@ -235,7 +239,7 @@ def _solve(Q, c, A, b, G, l, iterations, kappa):
 def _solve_jvp(iterations, kappa, primals, tangents):
     Q, c, A, b, G, l = primals
     dQ, dc, dA, db, dG, dl = tangents
-    sol, basis = _ipm(Q, c, A, b, G, l, iterations, kappa)
+    sol, basis = checkpoint_name(_ipm(Q, c, A, b, G, l, iterations, kappa), SOLUTION_NAME)
     z, y, nu, s = sol.z, sol.y, sol.nu, sol.s
 
     # Implicit function theorem: the linearised relaxed KKT system has the same

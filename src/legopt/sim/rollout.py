@@ -17,6 +17,7 @@ import jax
 import jax.numpy as jnp
 
 from ..control import planner as pl
+from ..control.qp import SOLUTION_NAME
 from ..control.wbc import WBCConfig, control
 from ..designs.base import Robot
 from ..model import dynamics as dyn
@@ -125,5 +126,9 @@ def simulate(robot: Robot, p, guess, task: TaskParams, steps: int = N, wbc: WBCC
         )
         return (q_next, u_next, ps), rec
 
+    # The adjoint recomputes each step from its carry instead of storing the step's ~800
+    # intermediates (their stores and loads cost more than the arithmetic); the QP's solution
+    # is kept (qp.SOLUTION_NAME), so its interior-point iterations run once, forward only.
+    step = jax.checkpoint(step, policy=jax.checkpoint_policies.save_only_these_names(SOLUTION_NAME))
     _, traj = jax.lax.scan(step, (q0, u0, pl.planner_init(feet0)), jnp.arange(steps))
     return traj
