@@ -215,9 +215,12 @@ def test_guide_keeps_the_parallelogram_branch():
     # Away from the change point the guide is redundant: before the first swing (t < 0.55 s) the
     # guided and bare runs agree (measured 7e-4 rad, 0.04 N m; at each change-point passage the
     # bare linkage's loops wobble, |q_K + q_P| up to 5e-3 rad, and the torques differ by ≤ 29 N m).
-    early = runs[True].traces["t"] < 0.55
-    assert np.abs(runs[True].traces["qpos"][early] - runs[False].traces["qpos"][early]).max() < 2e-3
-    assert np.abs(runs[True].traces["tau"][early] - runs[False].traces["tau"][early]).max() < 0.2
+    # (The bare run may fall after it leaves the branch — at 2.3 s with this code — so each run's
+    # traces are cut by its own clock.)
+    early = [runs[g].traces["t"] < 0.55 for g in (True, False)]
+    for key, tol in (("qpos", 2e-3), ("tau", 0.2)):
+        a, b = (runs[g].traces[key][e] for g, e in zip((True, False), early))
+        assert a.shape == b.shape and np.abs(a - b).max() < tol
     # What the guide is for (a measurement of this MuJoCo, 4.0.x, at these settings, not a
     # property of the guide: a stiffer or different engine might keep the bare linkage on its branch)
     assert dev[False] > 0.3  # measured 1.5 rad
