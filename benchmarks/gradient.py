@@ -4,7 +4,7 @@ Measures, in one process: compile times, the forward rollout (objective value), 
 forward-mode (jacfwd) and reverse-mode (grad) gradients, the FD gradient (2·n_p rollouts),
 their ratios, XLA's memory estimate of each compiled mode, and the time per QP solve.
 
-    python benchmarks/gradient.py [--steps 508] [--repeat 3] [--out docs/benchmarks/gradient.json]
+    python benchmarks/gradient.py [--steps 508] [--repeat 5] [--out docs/benchmarks/gradient.json]
 """
 
 from __future__ import annotations
@@ -48,7 +48,7 @@ def memory(compiled):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--steps", type=int, default=508)
-    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--repeat", type=int, default=5)
     ap.add_argument("--preset", default="paper:V3-SMAV")  # well conditioned: FD is meaningful there
     ap.add_argument("--out", default="docs/benchmarks/gradient.json")
     args = ap.parse_args()
@@ -69,9 +69,17 @@ def main():
         compiled[name] = jax.jit(fn).lower(p).compile()
         res[f"compile_{name}_s"] = time.perf_counter() - t0
         res[f"memory_{name}_bytes"] = memory(compiled[name])
-    res["forward_rollout_s"] = timed(compiled["value"], p, repeat=args.repeat)
-    res["gradient_forward_s"] = timed(compiled["forward"], p, repeat=args.repeat)
-    res["gradient_reverse_s"] = timed(compiled["reverse"], p, repeat=args.repeat)
+    # The three modes are timed in turn, round after round, so the ratios compare calls made
+    # under the same machine load (this shared machine drifts by ±30 % within minutes).
+    times = {name: [] for name in modes}
+    for _ in range(args.repeat):
+        for name in modes:
+            t0 = time.perf_counter()
+            jax.block_until_ready(compiled[name](p))
+            times[name].append(time.perf_counter() - t0)
+    for key, name in (("forward_rollout", "value"), ("gradient_forward", "forward"), ("gradient_reverse", "reverse")):
+        res[f"{key}_s"] = min(times[name])
+        res[f"{key}_median_s"] = float(np.median(times[name]))
 
     def fd(x):
         out = []
@@ -88,6 +96,8 @@ def main():
     res["faster_ad_mode"] = "forward" if res["gradient_forward_s"] <= res["gradient_reverse_s"] else "reverse"
     res["ratio_gradient_over_forward"] = best_ad / res["forward_rollout_s"]
     res["ratio_fd_over_ad"] = res["gradient_fd_s"] / best_ad
+    res["ratio_gradient_over_forward_medians"] = (res[f"gradient_{res['faster_ad_mode']}_median_s"]
+                                                   / res["forward_rollout_median_s"])
 
     # time per QP solve, on a controller-sized problem batch (the rollout's dominant cost)
     wbc = WBCConfig()
@@ -106,11 +116,12 @@ def main():
 
     print(f"Dog V3 ({args.preset}), n_p = {res['n_p']}, 4 tasks × {args.steps} steps, {res['machine']}")
     rows = [("compile value / jacfwd / grad", f"{res['compile_value_s']:.1f} / {res['compile_forward_s']:.1f} / {res['compile_reverse_s']:.1f} s"),
-            ("forward rollout (L)", f"{res['forward_rollout_s']:.3f} s"),
-            ("gradient, forward mode", f"{res['gradient_forward_s']:.3f} s"),
-            ("gradient, reverse mode", f"{res['gradient_reverse_s']:.3f} s"),
+            ("forward rollout (L), min / median", f"{res['forward_rollout_s']:.3f} / {res['forward_rollout_median_s']:.3f} s"),
+            ("gradient, forward mode", f"{res['gradient_forward_s']:.3f} / {res['gradient_forward_median_s']:.3f} s"),
+            ("gradient, reverse mode", f"{res['gradient_reverse_s']:.3f} / {res['gradient_reverse_median_s']:.3f} s"),
             ("gradient, central FD", f"{res['gradient_fd_s']:.3f} s"),
-            ("gradient / forward (faster AD)", f"{res['ratio_gradient_over_forward']:.2f} ({res['faster_ad_mode']})"),
+            ("gradient / forward (faster AD)", f"{res['ratio_gradient_over_forward']:.2f} ({res['faster_ad_mode']}; "
+                                                f"medians {res['ratio_gradient_over_forward_medians']:.2f})"),
             ("FD / AD", f"{res['ratio_fd_over_ad']:.1f}"),
             ("memory value / fwd / rev", " / ".join(f"{(res[f'memory_{k}_bytes'] or 0) / 2**20:.0f} MiB" for k in modes)),
             ("QP solve (n=58, m=46, p=44)", f"{res['qp_solve_ms']:.3f} ms"),
