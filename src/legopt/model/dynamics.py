@@ -225,7 +225,7 @@ def bias_forces(topo: Topology, geom: Geometry, q, u, kin: Kinematics | None = N
 
 
 def mass_matrix(topo: Topology, geom: Geometry, q, kin: Kinematics | None = None):
-    """M(q) = Σ_i J_iᵀ I_i J_i (the composite-rigid-body sum, in one contraction)."""
+    """M(q) = Σ_i J_iᵀ I_i J_i (the composite-rigid-body sum), each term in its branch layout."""
     kin = kinematics(topo, geom, q) if kin is None else kin
     K = jnp.swapaxes(kin.J, 1, 2) @ (spatial_inertias(geom) @ kin.J)  # (nb, width, width)
     cols = _branch_columns(topo)
