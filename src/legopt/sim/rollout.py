@@ -15,6 +15,7 @@ from typing import NamedTuple
 
 import jax
 import jax.numpy as jnp
+from jax.scipy.linalg import cho_factor, cho_solve
 
 from ..control import planner as pl
 from ..control.qp import SOLUTION_NAME
@@ -78,7 +79,9 @@ def project_loops(topo, geom, q):
         return q
     J = loops.loop_jacobian(topo, geom, q)[:, 6:]
     f = loops.closure(topo, geom, q).reshape(-1)
-    return q.at[7:].add(-J.T @ jnp.linalg.solve(J @ J.T, f))
+    # J Jᵀ is symmetric positive definite (the chains are independent): Cholesky, not LU,
+    # whose pivoting took ~80 more small XLA operations per step, in each pass.
+    return q.at[7:].add(-J.T @ cho_solve(cho_factor(J @ J.T), f))
 
 
 def hip_offsets(topo, geom):
