@@ -99,7 +99,7 @@ def main():
     res["ratio_gradient_over_forward_medians"] = (res[f"gradient_{res['faster_ad_mode']}_median_s"]
                                                    / res["forward_rollout_median_s"])
 
-    # time per QP solve, on a controller-sized problem batch (the rollout's dominant cost)
+    # time per QP solve, on a controller-sized problem batch (a quarter of a rollout step: step_costs.py)
     wbc = WBCConfig()
     rng = np.random.default_rng(0)
     n, m, k = 58, 46, 44
