@@ -20,12 +20,10 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
-jax.config.update("jax_enable_x64", True)
-
-from legopt.control.qp import solve_qp  # noqa: E402
-from legopt.control.wbc import WBCConfig  # noqa: E402
-from legopt.designs import get_robot  # noqa: E402
-from legopt.optimize.objective import FD_STEP, ObjectiveSpec, design_loss  # noqa: E402
+from legopt.control.qp import solve_qp
+from legopt.control.wbc import WBCConfig
+from legopt.designs import get_robot
+from legopt.optimize.objective import FD_STEP, ObjectiveSpec, design_loss
 
 
 def timed(f, *args, repeat=3):

@@ -25,13 +25,11 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
-jax.config.update("jax_enable_x64", True)
-
-from legopt.control import wbc  # noqa: E402
-from legopt.designs import get_robot  # noqa: E402
-from legopt.model import dynamics as dyn  # noqa: E402
-from legopt.optimize.objective import ObjectiveSpec, design_loss  # noqa: E402
-from legopt.sim import rollout  # noqa: E402
+from legopt.control import wbc
+from legopt.designs import get_robot
+from legopt.model import dynamics as dyn
+from legopt.model import loops
+from legopt.optimize.objective import ObjectiveSpec, design_loss
 
 EPS = 1e-14
 
@@ -50,8 +48,8 @@ def _twice(f, perturb):
 STAGES = {
     "qp_solve": (wbc, "solve_qp", 1),  # (Q, c, …): perturb c
     "dynamics": (dyn, "dynamics", 2),  # (topo, geom, q, u): perturb q
-    "assembly": (wbc, "assemble", 4),  # (topo, geom, cfg, q, u, …): perturb u
-    "loop_projection": (rollout, "project_loops", 2),  # (topo, geom, q)
+    "assembly": (wbc, "assemble", 5),  # (topo, geom, cfg, h, q, u, …): perturb u
+    "loop_projection": (loops, "project", 2),  # (topo, geom, q)
 }
 
 

@@ -19,12 +19,13 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
-from legopt.control.planner import DT
 from legopt.model import loops
-from legopt.optimize.lbfgs import load_config
+from legopt.optimize.config import load_config
 from legopt.optimize.objective import make_objective
 from legopt.optimize.store import RunStore
-from legopt.sim.rollout import simulate, task_params
+from legopt.sim.rollout import simulate
+from legopt.sim.tasks import H as DT
+from legopt.sim.tasks import reference
 
 
 def main():
@@ -37,7 +38,8 @@ def main():
     args = ap.parse_args()
 
     store = RunStore.open(args.run)
-    robot, _, spec, _, _ = load_config(store.config, f"{args.run}/config.json")
+    cfg = load_config(store.config, f"{args.run}/config.json")
+    robot, spec = cfg.robot, cfg.spec
     its = {r["iter"]: r for r in store.iterations()}
     evals = store.evaluations()
     pa, pb = robot.vector(its[args.iterate]["params"]), robot.vector(evals[args.evaluation]["params"])
@@ -59,7 +61,7 @@ def main():
         print(f"  step {h:7.0e}: L = {v:.9f}, secant / adjoint slope = {(v - v0) / h / slope:.6f}")
 
     # 2. bisection of the failure on the segment
-    sim = jax.jit(lambda p, g: simulate(robot, p, g, task_params(args.task), args.steps, spec.wbc, spec.gait))
+    sim = jax.jit(lambda p, g: simulate(robot, p, g, reference(args.task), args.steps, spec.wbc, spec.gait))
 
     def rollout(t):
         p = pa + t * (pb - pa)
@@ -84,7 +86,7 @@ def main():
     for t in (a, b):
         tr = rollout(t)
         tau, u, kappa = np.asarray(tr.tau), np.asarray(tr.u), np.asarray(tr.loop_cond)
-        bad = np.flatnonzero(np.abs(tau).max(axis=1) >= spec.wbc.tau_max - 1e-6)
+        bad = np.flatnonzero((np.abs(tau) >= np.asarray(robot.topology.torque_limits) - 1e-6).any(axis=1))
         k0 = max(int(bad[0]) - 8, 0) if bad.size else args.steps - 12
         print(f"design at {t:.4f}: loops {names}, passive columns {cols}")
         for k in range(k0, min(k0 + 14, args.steps)):

@@ -8,7 +8,9 @@ import json
 import sys
 from pathlib import Path
 
-from legopt.sim.evaluate import WEIGHTS
+from legopt.sim.tasks import TASKS
+
+WEIGHTS = {name: t.weight for name, t in TASKS.items()}
 
 out_dir, runs = Path(sys.argv[1]), Path(sys.argv[2])
 rows = ["| design | simulator: SMAV / PQ / PZR | MuJoCo: SMAV / PQ / PZR | MuJoCo ÷ simulator | falls in MuJoCo | max loop gap (mm) | max height error (mm) |",
@@ -29,7 +31,7 @@ for name in [n for n in ORDER if (out_dir / f"{n}.validate.json").exists()]:
     else:
         ours = json.loads((runs / name / "result.json").read_text())["final"]
     falls = [f"{t} at {v['fall_time']:.2f} s ({v['cause']})" for t, v in tasks.items() if v["fell"]]
-    gap = max(v["tracking"].get("loop_violation_max_m", 0.0) for v in tasks.values()) * 1e3
+    gap = max(v["tracking"].get("loop_residual_max_m", 0.0) for v in tasks.values()) * 1e3
     dz = max(v["tracking"].get("height_error_max_m", float("nan")) for v in tasks.values()) * 1e3
     ratio = " / ".join(f"{mj[k] / ours[k]:.2f}" for k in ("smav", "pq", "pzr"))
     rows.append(f"| {name} | {ours['smav']:.1f} / {ours['pq']:.1f} / {ours['pzr']:.2f} | {mj['smav']:.1f} / {mj['pq']:.1f} / "

@@ -8,7 +8,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from legopt.optimize.lbfgs import load_config
+from legopt.optimize.config import load_config
 from legopt.optimize.objective import make_objective
 from legopt.optimize.store import RunStore
 
@@ -21,10 +21,10 @@ def main():
     worst = 0.0
     for path in sorted(Path(args.runs).glob("*/result.json")):
         store = RunStore.open(path.parent)
-        robot, _, spec, _, _ = load_config(store.config, str(path.parent / "config.json"))
+        cfg = load_config(store.config, str(path.parent / "config.json"))
         final = store.result["final"]
-        p = robot.vector(final["params"])
-        _, aux = make_objective(robot, spec, p).value(p)  # the run's own spec: metric, tasks, barrier, controller
+        p = cfg.robot.vector(final["params"])
+        _, aux = make_objective(cfg.robot, cfg.spec, p).value(p)  # the run's own spec: metric, tasks, barrier, controller
         rel = max(abs(aux[k] - final[k]) / abs(final[k]) for k in ("smav", "pq", "pzr"))
         worst = max(worst, rel)
         print(f"{path.parent.name:16s} SMAV {aux['smav']:9.3f} PQ {aux['pq']:9.2f} PZR {aux['pzr']:7.3f}  max rel diff {rel:.1e}")

@@ -1,4 +1,4 @@
-"""Shared test utilities: random designs and states, MuJoCo reference quantities."""
+"""Shared test utilities: random designs and states, MuJoCo reference quantities, central differences."""
 
 from __future__ import annotations
 
@@ -55,3 +55,15 @@ def mujoco_reference(model, data, topo, q, u):
 ROBOT_NAMES = ("dog-v2", "dog-v2-femur", "dog-v3")
 V3 = get_robot("dog-v3")
 V3_PRESETS = PRESETS
+
+
+def central_difference(f, x, step):
+    """Central differences of f at x (a scalar or 1-D array): f's shape plus, for an array x,
+    one trailing axis over x's entries."""
+    x = np.asarray(x, dtype=float)
+    if x.ndim == 0:
+        return (np.asarray(f(x + step)) - np.asarray(f(x - step))) / (2 * step)
+    cols = []
+    for e in np.eye(x.size):
+        cols.append((np.asarray(f(x + step * e)) - np.asarray(f(x - step * e))) / (2 * step))
+    return np.stack(cols, axis=-1)

@@ -18,8 +18,10 @@ from legopt.designs import get_robot
 from legopt.errors import DesignError, InfeasibleDesignError
 from legopt.model import dynamics as dyn
 from legopt.model import spatial as sp
-from legopt.sim.evaluate import TASKS, evaluate
+from legopt.sim import tasks as tk
+from legopt.sim.evaluate import evaluate
 from legopt.sim.initial_state import initial_state
+from legopt.sim.tasks import TASKS
 
 SHORT_GAIT = pl.GaitConfig(settle_time=0.1, ramp_time=0.4)
 WBC = WBCConfig()
@@ -48,7 +50,7 @@ def test_short_rollouts_all_tasks(name, preset):
     res = evaluate(robot, p, steps=100, gait=SHORT_GAIT)
     check_tracking(res, speeds=False)
     trot = res["tasks"]["nominal-trot"]
-    contact = np.asarray(res["trajectories"].contact[TASKS.index("nominal-trot")])
+    contact = np.asarray(res["trajectories"].contact[list(TASKS).index("nominal-trot")])
     assert (contact == 0).any(), "the short rollout must contain swing phases"
     assert trot["metrics"]["smav"] > 0 and np.isfinite(trot["metrics"]["pq"])
 
@@ -58,7 +60,7 @@ def controller_qps(robot, p, n=4, seed=0):
     rng = np.random.default_rng(seed)
     topo, geom = robot.topology, robot.build(p)
     q0, _ = initial_state(robot, jnp.asarray(p), jnp.asarray(robot.initial_guess(p)))
-    spec = pl.task("nominal-trot")
+    spec = tk.reference("nominal-trot")
     out = []
     for k in range(n):
         q = np.asarray(q0).copy()
@@ -69,7 +71,7 @@ def controller_qps(robot, p, n=4, seed=0):
         contact = jnp.array([1.0, 0.0, 0.0, 1.0]) if k % 2 else jnp.array([0.0, 1.0, 1.0, 0.0])
         tg = pl.Targets(base, D.feet_pos + 0.01 * rng.normal(size=(4, 3)), jnp.zeros((4, 3)), jnp.zeros((4, 3)), contact)
         R = sp.quat_to_rot(jnp.asarray(q[3:7]))
-        out.append(assemble(topo, geom, WBC, jnp.asarray(q), jnp.asarray(u), D, R, tg))
+        out.append(assemble(topo, geom, WBC, tk.H, jnp.asarray(q), jnp.asarray(u), D, R, tg))
     return out
 
 
@@ -99,11 +101,11 @@ def test_qp_failure_is_reported_not_silent():
     assert fail is not None and 60 < fail["step"] < 120 and fail["primal_residual"] > 1e-6
 
 
-def test_unknown_task_lists_valid_names():
+def test_unknown_task_is_refused_by_name():
     from legopt.cli import main
 
     with pytest.raises(ValueError, match="stand, crouched-trot, nominal-trot, power-trot"):
-        pl.task("gallop")
+        tk.task("gallop")
     assert main(["simulate", "--robot", "dog-v2", "--task", "gallop"]) == 2
 
 

@@ -5,20 +5,13 @@ import jax.numpy as jnp
 import numpy as np
 import pytest
 
-from helpers import random_state
+from helpers import central_difference, random_state
 from legopt.designs import get_robot
 from legopt.model import dynamics as dyn
 from legopt.sim.initial_state import initial_state, solve_initial_state
 
 EPS = 1e-6
 REL = 1e-6
-
-
-def central_difference(f, p, eps=EPS):
-    cols = []
-    for e in np.eye(len(p)):
-        cols.append((np.asarray(f(p + eps * e)) - np.asarray(f(p - eps * e))) / (2 * eps))
-    return np.stack(cols, axis=-1)
 
 
 def rel_err(ad, fd):
@@ -39,7 +32,7 @@ def test_dynamics_design_jacobian(name, preset, rng):
 
     ad = jax.jacfwd(quantities)(jnp.asarray(p))
     for k, label in enumerate(("M", "h", "J", "J̇u")):
-        fd = central_difference(lambda x: quantities(jnp.asarray(x))[k], p)
+        fd = central_difference(lambda x: quantities(jnp.asarray(x))[k], p, EPS)
         assert rel_err(np.asarray(ad[k]), fd) <= REL, f"{name} d{label}/dp"
 
 
@@ -51,7 +44,7 @@ def test_initial_state_sensitivity(name, preset):
     guess = jnp.asarray(robot.initial_guess(p))
     x0 = jax.jit(lambda p: initial_state(robot, p, guess)[0])
     s0 = np.asarray(jax.jacfwd(x0)(jnp.asarray(p)))
-    fd = central_difference(lambda x: x0(jnp.asarray(x)), p)
+    fd = central_difference(lambda x: x0(jnp.asarray(x)), p, EPS)
     assert rel_err(s0, fd) <= REL
     assert np.abs(np.asarray(jax.jacrev(x0)(jnp.asarray(p))) - s0).max() <= 1e-10
     assert np.abs(s0).max() > 1e-3  # the stance pose really moves with the design

@@ -10,7 +10,8 @@ from helpers import ROBOT_NAMES, mujoco_reference, random_designs, random_state
 from legopt.designs import get_robot
 from legopt.model import dynamics as dyn
 from legopt.model import loops
-from legopt.model.mjcf import export_design, to_mjcf
+from legopt.export import export_design
+from legopt.model.mjcf import to_mjcf
 from legopt.model.tree import total_mass
 from legopt.sim.initial_state import solve_initial_state
 

@@ -18,6 +18,7 @@ import jax.numpy as jnp
 import numpy as np
 import pytest
 
+from helpers import central_difference
 from legopt.control import planner as pl
 from legopt.designs import get_robot
 from legopt.optimize.objective import FD_STEP, ObjectiveSpec, design_losses, make_objective
@@ -34,12 +35,7 @@ def setup(name, preset, spec=SHORT):
 
 
 def central(f, p, step):
-    cols = []
-    for i in range(len(p)):
-        e = np.zeros_like(p)
-        e[i] = step
-        cols.append((np.asarray(f(jnp.asarray(p + e))) - np.asarray(f(jnp.asarray(p - e)))) / (2 * step))
-    return np.stack(cols, axis=-1)
+    return central_difference(lambda x: f(jnp.asarray(x)), p, step)
 
 
 def check_against_fd(J_ad, f, p, step=FD_STEP):

@@ -1,17 +1,23 @@
+from functools import lru_cache
+
 import jax
-
-jax.config.update("jax_enable_x64", True)
-
-from functools import lru_cache, partial
-
 import jax.numpy as jnp
 import numpy as np
 import pytest
 
+from helpers import central_difference
 from legopt.control.planner import (
-    DT, N_STEPS, TASKS, GaitConfig, PlannerState, base_reference, catmull_rom,
-    contact_schedule, plan, planner_init, raibert_foothold, task,
+    GaitConfig, PlannerState, base_reference, catmull_rom,
+    contact_schedule, plan, planner_init, raibert_foothold,
 )
+from legopt.sim.tasks import H as DT
+from legopt.sim.tasks import N as N_STEPS
+from legopt.sim.tasks import TASKS, reference
+
+
+def task(name):
+    """The planner's reference of a named task (height, velocity, trot)."""
+    return reference(name)
 
 CFG = GaitConfig()
 P = CFG.stride_period
@@ -121,7 +127,7 @@ def test_base_reference(name):
 
 # ------------------------------------------------------------- closed-loop rollout
 
-@partial(jax.jit, static_argnums=0)
+@jax.jit
 def _rollout(spec, dv):
     """508 steps with a robot that tracks perfectly: measured feet = last targets,
     base on its reference, measured base velocity = reference + dv."""
@@ -262,12 +268,11 @@ def test_jacobian_wrt_state_matches_central_differences():
 
     def central(state, argnum, eps=1e-6):
         args = [state, base_pos, v, feet]
-        def at(d):
+        def at(x):
             a = list(args)
-            a[argnum] = (a[argnum].ravel() + d).reshape(a[argnum].shape)
+            a[argnum] = jnp.asarray(x).reshape(a[argnum].shape)
             return f(*a)
-        n = args[argnum].size
-        return jnp.stack([(at(eps * e) - at(-eps * e)) / (2 * eps) for e in jnp.eye(n)], -1)
+        return central_difference(at, np.asarray(args[argnum]).ravel(), eps)
 
     jac = jax.jit(jax.jacfwd(f, argnums=(1, 2, 3)))
     for state in (steady, switching):
@@ -297,7 +302,7 @@ def test_jacobian_wrt_state_matches_central_differences():
 
 
 def test_unknown_task_lists_valid_names():
-    assert task("power-trot").velocity == 0.8
+    assert float(task("power-trot").velocity) == 0.8
     with pytest.raises(ValueError) as err:
         task("gallop")
     for name in TASKS:

@@ -1,16 +1,13 @@
+import warnings
+
 import jax
+import jax.numpy as jnp
+import numpy as np
+import pytest
+import qpsolvers
 
-jax.config.update("jax_enable_x64", True)
-
-import time  # noqa: E402
-import warnings  # noqa: E402
-
-import jax.numpy as jnp  # noqa: E402
-import numpy as np  # noqa: E402
-import pytest  # noqa: E402
-import qpsolvers  # noqa: E402
-
-from legopt.control.qp import QPError, QPSolution, check_solution, solve_qp  # noqa: E402
+from helpers import central_difference
+from legopt.control.qp import QPError, QPSolution, check_solution, solve_qp
 
 ROBOT = (58, 46, 44)  # n, m, p of the whole-body controller's QP
 
@@ -141,8 +138,7 @@ def test_jacfwd_matches_finite_differences():
 
     v = jnp.concatenate([qp["c"], qp["b"], qp["l"]])
     J = jax.jacfwd(z_of_cbl)(v)
-    E = h * jnp.eye(v.size)
-    J_fd = ((jax.vmap(z_of_cbl)(v + E) - jax.vmap(z_of_cbl)(v - E)) / (2 * h)).T
+    J_fd = central_difference(lambda x: z_of_cbl(jnp.asarray(x)), v, h)
     for name, cols in (("c", slice(0, n)), ("b", slice(n, n + m)), ("l", slice(n + m, None))):
         assert _rel_err(J[:, cols], J_fd[:, cols]) <= 1e-6, name
 
@@ -233,32 +229,3 @@ def test_not_converged_and_nan_are_reported():
         check_solution(solve(qp, iterations=2))
     with pytest.raises(QPError, match="not finite"):
         check_solution(solve(dict(qp, c=np.full(ROBOT[0], np.nan))))
-
-
-def test_timing(capsys):
-    qp, _ = random_qp(9, *ROBOT, 8)
-    args = [jnp.asarray(qp[k]) for k in ("Q", "c", "A", "b", "G", "l")]
-    P = jnp.asarray(np.random.default_rng(0).standard_normal((10, ROBOT[0])))
-
-    def best_ms(f, *a, reps=5, n=50):
-        jax.block_until_ready(f(*a))
-        best = np.inf
-        for _ in range(reps):
-            t = time.perf_counter()
-            for _ in range(n):
-                out = f(*a)
-            jax.block_until_ready(out)
-            best = min(best, (time.perf_counter() - t) / n)
-        return 1e3 * best
-
-    lines = [f"solve n=58 (m=46, p=44), 20 iterations: {best_ms(solve_qp, *args):.3f} ms"]
-
-    def z_of(t, Q, c, A, b, G, l):  # data as arguments, so XLA cannot fold the factorisations
-        return solve_qp(Q, c + t @ P, A, b, G, l).z
-
-    jac = jax.jit(jax.jacfwd(z_of))
-    lines.append(f"jacfwd, 10 tangents, incl. solve (20 its): {best_ms(jac, jnp.zeros(10), *args):.3f} ms")
-    grad = jax.jit(jax.grad(lambda t, *a: jnp.sum(z_of(t, *a) ** 2)))
-    lines.append(f"grad, incl. solve (20 its): {best_ms(grad, jnp.zeros(10), *args):.3f} ms")
-    with capsys.disabled():
-        print("\n" + "\n".join(lines))

@@ -8,18 +8,11 @@ import pytest
 from legopt import metrics as mt
 from legopt.designs import get_robot
 from legopt.model.tree import total_mass
+from legopt.report.stride import stride_integrands, stride_plot
 from legopt.sim.evaluate import evaluate
-from legopt.sim.rollout import H
-from legopt.validate.mujoco_loop import (
-    ModelTuning,
-    ValidationError,
-    ValidationResult,
-    _substeps,
-    save_npz,
-    stride_integrands,
-    stride_plot,
-    validate,
-)
+from legopt.sim.tasks import H
+from legopt.validate.loop import Settings, Trace, ValidationResult, _substeps, save_npz, validate
+from legopt.validate.model import ModelTuning, ValidationError
 
 CI_DURATION = 1.0  # s: the 0.5 s settle, then the first swing of each diagonal
 HEIGHT_TOL = 0.05  # m, issue 6
@@ -50,10 +43,10 @@ def _check_trot(res: ValidationResult, robot):
     assert not res.fell, res.cause
     tk = res.tracking
     assert tk["height_error_max_m"] <= HEIGHT_TOL
-    assert tk["loop_violation_max_m"] <= LOOP_TOL
-    tau = res.traces["tau"]
+    assert tk["loop_residual_max_m"] <= LOOP_TOL
+    tau = res.traces.tau
     assert np.isfinite(tau).all() and np.abs(tau).max() <= TORQUE_LIMIT
-    assert np.isfinite(res.traces["qpos"]).all()
+    assert np.isfinite(res.traces.q).all()
     assert tk["roll_pitch_max_deg"] < 30.0
 
 
@@ -63,14 +56,14 @@ def test_trots_in_mujoco_without_falling(ci_runs, design):
     robot, p = _design(*design)
     _check_trot(res, robot)
     tr = res.traces
-    assert len(tr["t"]) == round(CI_DURATION / H)
-    late = tr["t"] >= 0.5
-    assert (tr["contact"][late] < 0.5).any(axis=0).all(), "every foot swung after the settle"
+    assert len(tr.t) == round(CI_DURATION / H)
+    late = tr.t >= 0.5
+    assert (tr.contact[late] < 0.5).any(axis=0).all(), "every foot swung after the settle"
     # measured (1 s): height error 0.4 mm, loops 0.08 mm, roll/pitch 0.07°
     assert res.tracking["height_error_max_m"] < 5e-3
     # MuJoCo's measured contact forces carry the weight (mean over the run, world z)
     weight = float(total_mass(robot.build(p))) * 9.81
-    assert tr["grf"][..., 2].sum(axis=1).mean() == pytest.approx(weight, rel=0.03)
+    assert tr.grf[..., 2].sum(axis=1).mean() == pytest.approx(weight, rel=0.03)
     assert res.tracking["time_offset_max_s"] <= res.dt / 2 + 1e-9
 
 
@@ -81,7 +74,7 @@ def test_metrics_close_to_our_simulator(ci_runs, design):
     squares of joint powers, picks up most of the soft-contact vibration."""
     res = ci_runs[design]
     robot, p = _design(*design)
-    ours = evaluate(robot, p, steps=len(res.traces["t"]), tasks=("nominal-trot",))["tasks"]["nominal-trot"]["metrics"]
+    ours = evaluate(robot, p, steps=len(res.traces.t), tasks=("nominal-trot",))["tasks"]["nominal-trot"]["metrics"]
     for k, (lo, hi) in {"smav": (0.9, 1.1), "pq": (0.5, 2.0), "pzr": (0.8, 1.25)}.items():
         assert np.isfinite(res.metrics[k])
         assert lo <= res.metrics[k] / ours[k] <= hi, (k, res.metrics[k], ours[k])
@@ -90,7 +83,7 @@ def test_metrics_close_to_our_simulator(ci_runs, design):
 def test_metrics_are_metrics_py_of_the_traces(ci_runs):
     res = ci_runs[CI_DESIGNS[0]]
     topo = get_robot("dog-v2").topology
-    ref = mt.all_metrics(res.traces["qvel"], res.traces["tau"], topo.actuated_dofs)
+    ref = mt.all_metrics(res.traces.u, res.traces.tau, topo.actuated_dofs)
     assert {k: float(v) for k, v in ref.items()} == pytest.approx(res.metrics, rel=1e-12)
 
 
@@ -101,9 +94,9 @@ def test_a_fall_is_reported_not_raised():
     res = validate(robot, p, duration=CI_DURATION, qvel_offset=kick)
     assert res.fell and 0.0 < res.fall_time < CI_DURATION
     assert "at t =" in res.cause
-    n = len(res.traces["t"])
+    n = len(res.traces.t)
     assert 0 < n < round(CI_DURATION / H) and res.simulated == pytest.approx(n * H)
-    assert all(len(v) == n for k, v in res.traces.items() if k not in ("tau_limit", "foot_radius"))
+    assert all(len(v) == n for v in res.traces)
     assert set(res.metrics) == {"smav", "pq", "pzr"} and all(np.isfinite(list(res.metrics.values())))
     json.dumps(res.to_dict())  # the summary is JSON-ready
 
@@ -120,7 +113,7 @@ def test_substeps_hold_the_control_period():
 def test_bad_settings_are_user_errors():
     robot, p = _design("dog-v2", None)
     with pytest.raises(ValidationError, match="integrator"):
-        validate(robot, p, duration=0.1, integrator="leapfrog")
+        validate(robot, p, duration=0.1, settings=Settings(integrator="leapfrog"))
     with pytest.raises(ValidationError, match="task"):
         validate(robot, p, duration=0.1, task="moonwalk")
 
@@ -129,9 +122,10 @@ def _fake_result(rng, seconds=3.0):
     """A result with random traces on the controller's time grid (no simulation)."""
     topo = get_robot("dog-v2").topology
     n = round(seconds / H)
-    tr = {"t": np.arange(n) * H, "qvel": rng.normal(size=(n, topo.nv)), "tau": rng.normal(size=(n, topo.nu_act)) * 20}
+    tr = Trace(*(np.zeros((n,)) for _ in Trace._fields))._replace(
+        t=np.arange(n) * H, u=rng.normal(size=(n, topo.nv)), tau=rng.normal(size=(n, topo.nu_act)) * 20)
     return ValidationResult("dog-v2", {"p1": 0.28}, "nominal-trot", 0.002, "implicitfast", n * H, n * H,
-                            False, None, None, {}, {}, 0.0, tr)
+                            False, None, None, {}, {}, 0.0, tr, actuated_dofs=topo.actuated_dofs)
 
 
 def test_stride_integrands_are_the_metric_integrands(rng):
@@ -143,7 +137,7 @@ def test_stride_integrands_are_the_metric_integrands(rng):
     assert abs(s["phase"][0]) <= 0.5 * H / (4.24 / 6) and s["phase"][-1] < 1.0  # samples on the h grid
     assert s["t"][0] >= 1.5 - H  # after the velocity ramp (on the gait grid, to a step)
     # prepending a dummy step (metrics.py skips k = 0), the integrands' mean is the metric
-    u, tau = res.traces["qvel"][i - 1 : j], res.traces["tau"][i - 1 : j]
+    u, tau = res.traces.u[i - 1 : j], res.traces.tau[i - 1 : j]
     for k in ("smav", "pq", "pzr"):
         ref = float(mt.all_metrics(u, tau, topo.actuated_dofs)[k]) * len(tau) / (len(tau) - 1)
         assert s[k].mean() == pytest.approx(ref, rel=1e-12)
@@ -163,8 +157,8 @@ def test_save_npz_round_trips(ci_runs, tmp_path):
     res = ci_runs[CI_DESIGNS[1]]
     path = save_npz(res, tmp_path / "run.npz")
     with np.load(path) as z:
-        for k in ("t", "qpos", "qvel", "tau", "contact", "grf", "base_ref", "loop_violation"):
-            assert np.array_equal(z[k], res.traces[k])
+        for k in ("t", "q", "u", "tau", "contact", "grf", "base_ref", "loop_residual"):
+            assert np.array_equal(z[k], getattr(res.traces, k))
         assert json.loads(str(z["summary"]))["fell"] is False
 
 
@@ -190,7 +184,7 @@ def test_full_nominal_trot_in_mujoco(design):
     res = validate(robot, p)
     tk = res.tracking
     print(f"{robot.name} {design[1] or 'defaults'}: fell={res.fell} ({res.cause}); height err {tk['height_error_max_m']:.4f} m, "
-          f"speed err {tk.get('stride_speed_error_max_m_s', float('nan')):.4f} m/s, loop gap {tk['loop_violation_max_m'] * 1e3:.3f} mm, "
+          f"speed err {tk.get('stride_speed_error_max_m_s', float('nan')):.4f} m/s, loop gap {tk['loop_residual_max_m'] * 1e3:.3f} mm, "
           f"metrics {res.metrics}, wall {res.wall_time_s / max(res.simulated, 1e-9):.2f} s per simulated s")
     _check_trot(res, robot)
     assert res.tracking["stride_speed_error_max_m_s"] < 0.04  # 10 % of 0.4 m/s
@@ -204,8 +198,8 @@ def test_guide_keeps_the_parallelogram_branch():
     kp = [[7 + names.index(f"{leg}_K"), 7 + names.index(f"{leg}_P")] for leg in ("HL", "HR")]
     dev, runs = {}, {}
     for guides in (True, False):
-        res = runs[guides] = validate(robot, p, duration=BRANCH_CHECK, tuning=ModelTuning(guides=guides))
-        q = res.traces["qpos"]
+        res = runs[guides] = validate(robot, p, duration=BRANCH_CHECK, settings=Settings(tuning=ModelTuning(guides=guides)))
+        q = res.traces.q
         dev[guides] = max(np.abs(q[:, i] + q[:, j]).max() for i, j in kp)
         if guides:
             _check_trot(res, robot)
@@ -217,9 +211,9 @@ def test_guide_keeps_the_parallelogram_branch():
     # bare linkage's loops wobble, |q_K + q_P| up to 5e-3 rad, and the torques differ by ≤ 29 N m).
     # (The bare run may fall after it leaves the branch — at 2.3 s with this code — so each run's
     # traces are cut by its own clock.)
-    early = [runs[g].traces["t"] < 0.55 for g in (True, False)]
-    for key, tol in (("qpos", 2e-3), ("tau", 0.2)):
-        a, b = (runs[g].traces[key][e] for g, e in zip((True, False), early))
+    early = [runs[g].traces.t < 0.55 for g in (True, False)]
+    for key, tol in (("q", 2e-3), ("tau", 0.2)):
+        a, b = (getattr(runs[g].traces, key)[e] for g, e in zip((True, False), early))
         assert a.shape == b.shape and np.abs(a - b).max() < tol
     # What the guide is for (a measurement of this MuJoCo, 4.0.x, at these settings, not a
     # property of the guide: a stiffer or different engine might keep the bare linkage on its branch)
@@ -250,14 +244,14 @@ TABLE_II = ["V3-SMAV+", "V3-SMAV", "V3-PQ+", "V3-PQ", "V3-PZR+", "V3-PZR"]
 
 
 def _runs_all_tasks(robot, p, label, loop_tol=None):
-    from legopt.sim.evaluate import TASKS
+    from legopt.sim.tasks import TASKS
 
     for task in TASKS:
         res = validate(robot, p, task)
         assert not res.fell, f"{label} {task}: {res.cause}"
         assert res.tracking["height_error_max_m"] <= HEIGHT_TOL
         if loop_tol is not None:
-            assert res.tracking["loop_violation_max_m"] <= loop_tol, f"{label} {task}"
+            assert res.tracking["loop_residual_max_m"] <= loop_tol, f"{label} {task}"
 
 
 @pytest.mark.slow

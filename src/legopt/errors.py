@@ -1,8 +1,8 @@
-"""Errors a user can act on: each names its culprit."""
+"""Errors a user can act on: each names its culprit (the CLI prints them as one line, exit code 2)."""
 
 
 class LegoptError(Exception):
-    """Base class of legopt's user-facing errors (the CLI prints them as one line, exit code 2)."""
+    """Base class of legopt's user-facing errors."""
 
 
 class InfeasibleDesignError(LegoptError):
@@ -16,3 +16,7 @@ class InfeasibleDesignError(LegoptError):
 
 class DesignError(LegoptError, ValueError):
     """Unknown robot, unknown parameter, parameter out of bounds, malformed design file."""
+
+
+class ConfigError(LegoptError, ValueError):
+    """An unknown task, metric or option, or an option's value out of its range."""

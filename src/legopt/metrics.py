@@ -11,9 +11,12 @@ The paper prints a factor h/N, but its Table II values and units are time averag
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+from typing import Callable
+
 import jax.numpy as jnp
 
-METRICS = ("smav", "pq", "pzr")
+from .errors import ConfigError
 
 
 def power(u, tau, actuated_dofs):
@@ -21,36 +24,77 @@ def power(u, tau, actuated_dofs):
     return u[..., jnp.array(actuated_dofs)] * tau
 
 
+def _smav_integrand(u, tau, actuated_dofs):
+    return jnp.sum(tau**2, axis=-1)
+
+
+def _pq_integrand(u, tau, actuated_dofs):
+    pi = power(u, tau, actuated_dofs)
+    return jnp.sum(pi, axis=-1) ** 2 - jnp.sum(pi**2, axis=-1)
+
+
+def _pzr_integrand(u, tau, actuated_dofs):
+    return jnp.sum(jnp.maximum(power(u, tau, actuated_dofs), 0.0), axis=-1)
+
+
+@dataclass(frozen=True)
+class Metric:
+    name: str
+    label: str
+    unit: str
+    sense: float  # +1: minimised; −1: maximised (its loss is −value)
+    scale: float  # Dog V2's value in the paper's Table II, so that one barrier weight means the same push for every metric
+    integrand: Callable  # (u (N, nv), τ (N, nτ), actuated dofs) → (N,) per-step value; the metric is its mean
+
+
+# A new metric is one entry here: the objective, the CLI's choices and the tables read this registry.
+METRICS = {
+    "smav": Metric("smav", "SMAV", "N²m²", 1.0, 1000.0, _smav_integrand),
+    "pq": Metric("pq", "PQ", "W²", -1.0, 1000.0, _pq_integrand),
+    "pzr": Metric("pzr", "PZR", "W", 1.0, 25.0, _pzr_integrand),
+}
+
+
+def metric(name: str) -> Metric:
+    try:
+        return METRICS[name]
+    except (KeyError, TypeError):
+        raise ConfigError(f"unknown metric {name!r}; valid: {', '.join(METRICS)}") from None
+
+
+def integrands(u, tau, actuated_dofs) -> dict:
+    """Per-step integrands of every metric, (N,) each: each metric is the mean of its integrand."""
+    return {name: m.integrand(u, tau, actuated_dofs) for name, m in METRICS.items()}
+
+
+def mean(integrand):
+    """(1/N) Σ_{k=1}^{N−1} of a per-step integrand (the first step, the initial state, is skipped)."""
+    return jnp.sum(integrand[1:]) / integrand.shape[0]
+
+
+def value(name: str, u, tau, actuated_dofs):
+    return mean(metric(name).integrand(u, tau, actuated_dofs))
+
+
 def smav(tau):
-    N = tau.shape[0]
-    return jnp.sum(tau[1:] ** 2) / N
+    return mean(_smav_integrand(None, tau, None))
 
 
 def pq(u, tau, actuated_dofs):
-    pi = power(u, tau, actuated_dofs)[1:]
-    N = tau.shape[0]
-    return jnp.sum(jnp.sum(pi, axis=-1) ** 2 - jnp.sum(pi**2, axis=-1)) / N
+    return value("pq", u, tau, actuated_dofs)
 
 
 def pzr(u, tau, actuated_dofs):
-    pi = power(u, tau, actuated_dofs)[1:]
-    N = tau.shape[0]
-    return jnp.sum(jnp.maximum(pi, 0.0)) / N
+    return value("pzr", u, tau, actuated_dofs)
 
 
 def all_metrics(u, tau, actuated_dofs) -> dict:
-    return {"smav": smav(tau), "pq": pq(u, tau, actuated_dofs), "pzr": pzr(u, tau, actuated_dofs)}
+    return {name: mean(v) for name, v in integrands(u, tau, actuated_dofs).items()}
 
 
 def loss(name: str, u, tau, actuated_dofs):
     """The quantity to minimise for metric `name` (PQ is maximised)."""
-    if name == "smav":
-        return smav(tau)
-    if name == "pq":
-        return -pq(u, tau, actuated_dofs)
-    if name == "pzr":
-        return pzr(u, tau, actuated_dofs)
-    raise ValueError(f"unknown metric {name!r}; valid: {', '.join(METRICS)}")
+    return metric(name).sense * value(name, u, tau, actuated_dofs)
 
 
 def cost_of_transport(u, tau, actuated_dofs, mass, distance, h, gravity=9.81):

@@ -4,8 +4,8 @@ footholds and Catmull-Rom swing trajectories.
 Everything here is a pure JAX function of explicit data, so it can be jit-compiled,
 run inside ``lax.scan`` and differentiated with respect to the measured state
 (the footholds depend on the measured base velocity, the lift-off and touchdown
-points on the measured feet).  Task and gait parameters are frozen dataclasses
-holding Python floats; pass them as static arguments (they are hashable).
+points on the measured feet).  Gait parameters are a frozen dataclass of Python
+floats (pass it as a static argument: it is hashable); a task's reference is arrays.
 
 Conventions: world frame x forward, y left, z up; feet ordered FL, FR, HL, HR.
 No ``stop_gradient`` is used anywhere: the only discontinuities are the contact
@@ -24,15 +24,11 @@ import jax.numpy as jnp
 import numpy as np
 
 __all__ = [
-    "FEET", "DT", "N_STEPS", "GaitConfig", "TaskSpec", "TASKS", "task",
+    "GaitConfig", "Reference",
     "contact_schedule", "catmull_rom", "catmull_rom_padded",
     "BaseTarget", "base_reference", "raibert_foothold", "swing_trajectory",
     "PlannerState", "Targets", "planner_init", "plan",
 ]
-
-FEET = ("FL", "FR", "HL", "HR")
-DT = 0.0083        # control/integration step h of the paper, s
-N_STEPS = 508      # steps per task (4.2164 s)
 
 
 @dataclass(frozen=True)
@@ -77,35 +73,17 @@ class GaitConfig:
         return (1.0 - self.duty_factor) * self.stride_period
 
 
-@dataclass(frozen=True)
-class TaskSpec:
-    """One control task of the paper's Table I."""
-    name: str
-    height: float      # base height reference after the ramp, m
-    velocity: float    # forward (x) velocity reference after the ramp, m/s
-    weight: float      # weight of the task in the overall objective
-    trot: bool         # False: all feet stay in contact (STAND)
-
-
-TASKS = {
-    "stand": TaskSpec("stand", 0.48, 0.0, 0.17, False),
-    "crouched-trot": TaskSpec("crouched-trot", 0.42, 0.0, 0.07, True),
-    "nominal-trot": TaskSpec("nominal-trot", 0.48, 0.4, 0.50, True),
-    "power-trot": TaskSpec("power-trot", 0.48, 0.8, 0.26, True),
-}
-
-
-def task(name: str) -> TaskSpec:
-    """The TaskSpec called ``name``; a ValueError lists the valid names otherwise."""
-    try:
-        return TASKS[name]
-    except KeyError:
-        raise ValueError(f"unknown task {name!r}; valid tasks: {', '.join(TASKS)}") from None
+class Reference(NamedTuple):
+    """What a task asks of the planner, as numbers (arrays, so one compiled rollout serves every
+    task and `vmap` runs several at once); `sim.tasks` makes them from named tasks."""
+    height: jax.Array    # base height reference after the ramp, m
+    velocity: jax.Array  # forward (x) velocity reference after the ramp, m/s
+    trot: jax.Array      # 1.0: trot; 0.0: all feet stay in contact (stand)
 
 
 # --------------------------------------------------------------------------- schedule
 
-def contact_schedule(t, spec: TaskSpec, cfg: GaitConfig = GaitConfig()):
+def contact_schedule(t, spec: Reference, cfg: GaitConfig = GaitConfig()):
     """Time-based contact schedule.
 
     Returns ``(contact[4], swing_phase[4])``: contact is 1.0 in stance and 0.0 in
@@ -118,7 +96,7 @@ def contact_schedule(t, spec: TaskSpec, cfg: GaitConfig = GaitConfig()):
     offsets = jnp.asarray(cfg.phase_offsets, dtype)
     phase = jnp.mod((t - cfg.settle_time) / cfg.stride_period + offsets, 1.0)
     settling = t < cfg.settle_time
-    # STAND never lifts a foot; `trot` may be a traced flag so one compiled rollout serves every task
+    # standing never lifts a foot; `trot` is a traced flag, so one compiled rollout serves every task
     stance = settling | (phase < cfg.duty_factor) | jnp.logical_not(jnp.asarray(spec.trot, bool))
     contact = jnp.where(stance, ones, 0.0)
     swing_phase = jnp.where(stance, 0.0, (phase - cfg.duty_factor) / (1.0 - cfg.duty_factor))
@@ -203,7 +181,7 @@ def _smootherstep(s):
     return S, dS, ddS, I
 
 
-def base_reference(t, spec: TaskSpec, cfg: GaitConfig, base0) -> BaseTarget:
+def base_reference(t, spec: Reference, cfg: GaitConfig, base0) -> BaseTarget:
     """Open-loop base reference in time.
 
     Height: base0[2] -> spec.height with a quintic ramp over [0, ramp_time] (feet all
@@ -295,7 +273,7 @@ def planner_init(feet_pos) -> PlannerState:
     return PlannerState(feet_pos, feet_pos, jnp.ones(4, feet_pos.dtype), feet_pos[:, 2])
 
 
-def plan(state: PlannerState, t, spec: TaskSpec, cfg: GaitConfig, base_pos, base_vel,
+def plan(state: PlannerState, t, spec: Reference, cfg: GaitConfig, base_pos, base_vel,
          hip_pos_world, feet_pos, base0):
     """One planner step: ``(new_state, Targets)``.
 

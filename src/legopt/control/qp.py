@@ -51,6 +51,8 @@ import numpy as np
 from jax.ad_checkpoint import checkpoint_name
 from jax.scipy.linalg import cho_solve, solve_triangular
 
+from ..errors import LegoptError
+
 Array = jax.Array
 
 _STEP_TO_BOUNDARY = 0.99
@@ -60,7 +62,13 @@ _STEP_TOL = 1e-10  # early stop: relative size of the last full Newton step
 SOLUTION_NAME = "qp_solution"
 
 
-class QPError(RuntimeError):
+# A solve has converged when its equality residual is below PRIMAL_TOL; its dual residual may be
+# 1e3 × larger, since it carries the relaxed barrier's κ (the controller's rollouts are judged so).
+PRIMAL_TOL = 1e-6
+DUAL_TOL = 1e-3
+
+
+class QPError(LegoptError, RuntimeError):
     """The QP solution did not converge (or is not finite)."""
 
 
@@ -287,25 +295,33 @@ def solve_qp(Q, c, A, b, G, l, *, iterations: int = 20, kappa: float = 1e-6) -> 
     return _solve(Q, c, A, b, G, l, int(iterations), float(kappa))
 
 
-def check_solution(sol: QPSolution, tol: float = 1e-6) -> None:
-    """Host-side check; raises QPError naming the failing quantity.
+def converged(primal, dual, primal_tol: float = PRIMAL_TOL, dual_tol: float = DUAL_TOL):
+    """Elementwise (host side): finite residuals within the convergence thresholds."""
+    primal, dual = np.asarray(primal), np.asarray(dual)
+    return np.isfinite(primal) & np.isfinite(dual) & (primal <= primal_tol) & (dual <= dual_tol)
+
+
+def check_solution(sol: QPSolution, tol: float = PRIMAL_TOL, dual_tol: float | None = None) -> None:
+    """Host-side check; raises QPError naming the failing quantity (`dual_tol` defaults to `tol`).
 
     Works for a batch (vmapped) solution as well: the worst entry is reported.
     """
+    dual_tol = tol if dual_tol is None else dual_tol
     for name in ("z", "y", "nu", "s"):
         v = np.asarray(getattr(sol, name))
         if not np.all(np.isfinite(v)):
             raise QPError(f"QP solution not finite: {name} contains NaN/inf")
-    for label, name in (
-        ("primal residual", "primal_residual"),
-        ("dual residual", "dual_residual"),
-        ("complementarity residual |s*nu - kappa|", "complementarity"),
-    ):
-        v = np.asarray(getattr(sol, name))
-        worst = float(np.max(v)) if v.size else 0.0
-        if not np.all(np.isfinite(v)):
-            raise QPError(f"QP not converged: {label} is not finite")
-        if worst > tol:
-            raise QPError(f"QP not converged: {label} {worst:.1e} > {tol:.0e}")
+    if not np.all(converged(sol.primal_residual, sol.dual_residual, tol, dual_tol)):
+        for label, name, t in (("primal residual", "primal_residual", tol), ("dual residual", "dual_residual", dual_tol)):
+            v = np.asarray(getattr(sol, name))
+            if not np.all(np.isfinite(v)):
+                raise QPError(f"QP not converged: {label} is not finite")
+            if np.max(v) > t:
+                raise QPError(f"QP not converged: {label} {float(np.max(v)):.1e} > {t:.0e}")
+    worst = float(np.max(np.asarray(sol.complementarity), initial=0.0))
+    if not np.isfinite(worst):
+        raise QPError("QP not converged: complementarity residual |s*nu - kappa| is not finite")
+    if worst > tol:
+        raise QPError(f"QP not converged: complementarity residual |s*nu - kappa| {worst:.1e} > {tol:.0e}")
     if np.any(np.asarray(sol.s) < 0) or np.any(np.asarray(sol.nu) < 0):
         raise QPError("QP solution invalid: negative slack or multiplier")

@@ -6,9 +6,9 @@ Equalities A z = b (eq. 6):
   * dynamics        M u̇ − Sᵀτ − J_feetᵀλ_feet − J_CKCᵀλ_loops = −h
   * stance feet     J_i u̇ = −J̇_i u − K_d J_i u − K_p (r_i − r_i^td)   (eq. 2, stabilised)
   * swing feet      λ_i = 0
-  * closed chains   J_CKC u̇ = −J̇_CKC u − 2α J_CKC u − β² f_CKC  (eq. 4, Baumgarte)
+  * closed chains   J_CKC u̇ = −J̇_CKC u − 2α J_CKC u − β² f_CKC  (eq. 4, Baumgarte, gains from h)
 Inequalities G z ≤ l:
-  * |τ| ≤ τ̄ = 60 N m (eq. 7)
+  * |τ| ≤ τ̄, each actuator's torque limit (eq. 7; the topology's `torque_limits`)
   * friction pyramid on stance feet (Bellicoso et al. 2016, eq. 29): |λx|, |λy| ≤ μ λz, λz ≥ 0;
     a swing foot's rows become 0 ≤ 1 so the interior point keeps a strict interior.
 Objective ½ zᵀQz + cᵀz: weighted least squares of base 6-D tracking (PD on the planner's
@@ -26,7 +26,6 @@ from typing import NamedTuple
 
 import jax.numpy as jnp
 
-from ..designs.quadruped import TORQUE_LIMIT
 from ..model import loops
 from ..model.dynamics import Dynamics
 from ..model.tree import Geometry, Topology
@@ -61,15 +60,10 @@ class WBCConfig:
     w_torque: float = 1e-4  # torque minimisation, relative to tracking in (m/s²)²
     reg_udot: float = 1e-6
     reg_force: float = 1e-7
-    # Closed chains, J u̇ = −c J̇u − 2α J u − β² f, with gains tied to the step h = 8.3 ms:
-    # semi-implicit Euler moves q with u_{k+1}, the velocity of the step's midpoint, so
-    # c = ½, 2α = 1/h, β² = 1/h² make f(q_{k+1}) = O(h³) (continuous-time Baumgarte,
-    # c = 1, lets the chains open by ~1 mm at a power trot).
-    loop_alpha: float = 0.5 / 0.0083  # 1/s
-    loop_beta: float = 1.0 / 0.0083  # 1/s
+    # Closed chains, J u̇ = −c J̇u − 2α J u − β² f: 2α = 1/h and β² = 1/h² come from the step h
+    # (loops.baumgarte_rhs); c = ½ because semi-implicit Euler moves q with the step's midpoint velocity.
     loop_jdu: float = 0.5
     mu: float = 0.7
-    tau_max: float = TORQUE_LIMIT
     qp_iterations: int = 25
     qp_kappa: float = 1e-6
 
@@ -97,7 +91,8 @@ def _orientation_error(R):
     return 0.5 * jnp.array([E[2, 1], E[0, 2], E[1, 0]])
 
 
-def assemble(topo: Topology, geom: Geometry, cfg: WBCConfig, q, u, D: Dynamics, base_R, tg: Targets) -> QPProblem:
+def assemble(topo: Topology, geom: Geometry, cfg: WBCConfig, h: float, q, u, D: Dynamics, base_R, tg: Targets) -> QPProblem:
+    """The QP of one control step h at the measured state (q, u) (D: its dynamics; base_R: the base's rotation)."""
     nv, nt, nl = topo.nv, topo.nu_act, 2 * len(topo.loops)
     n = nv + nt + 12 + nl
     iu, it, iff = slice(0, nv), slice(nv, nv + nt), slice(nv + nt, nv + nt + 12)
@@ -136,11 +131,11 @@ def assemble(topo: Topology, geom: Geometry, cfg: WBCConfig, q, u, D: Dynamics, 
     contact_rhs = jnp.repeat(c_flag, 3) * w_feet.reshape(12)
     loop_rows = jnp.concatenate([J_ckc, jnp.zeros((nl, n - nv))], axis=1)
     A = jnp.concatenate([dyn_rows, contact_rows, loop_rows])
-    b = jnp.concatenate([-D.h, contact_rhs, loops.baumgarte_rhs(topo, geom, q, u, cfg.loop_alpha, cfg.loop_beta, cfg.loop_jdu)])
+    b = jnp.concatenate([-D.h, contact_rhs, loops.baumgarte_rhs(topo, geom, q, u, h, cfg.loop_jdu)])
 
     # --- inequalities
     G_tau = jnp.zeros((2 * nt, n)).at[:nt, it].set(jnp.eye(nt)).at[nt:, it].set(-jnp.eye(nt))
-    l_tau = jnp.full(2 * nt, cfg.tau_max)
+    l_tau = jnp.tile(jnp.asarray(topo.torque_limits, dtype=float), 2)
     mu = cfg.mu
     pyramid = jnp.array([[1.0, 0.0, -mu], [-1.0, 0.0, -mu], [0.0, 1.0, -mu], [0.0, -1.0, -mu], [0.0, 0.0, -1.0]])
     G_fr = jnp.pad(jnp.kron(jnp.diag(c_flag), pyramid), ((0, 0), (nv + nt, nl)))  # a pyramid per stance foot
@@ -150,8 +145,8 @@ def assemble(topo: Topology, geom: Geometry, cfg: WBCConfig, q, u, D: Dynamics, 
     return QPProblem(Q, cvec, A, b, G, l)
 
 
-def control(topo: Topology, geom: Geometry, cfg: WBCConfig, q, u, D: Dynamics, base_R, tg: Targets) -> WBCOutput:
-    qp = assemble(topo, geom, cfg, q, u, D, base_R, tg)
+def control(topo: Topology, geom: Geometry, cfg: WBCConfig, h: float, q, u, D: Dynamics, base_R, tg: Targets) -> WBCOutput:
+    qp = assemble(topo, geom, cfg, h, q, u, D, base_R, tg)
     sol = solve_qp(*qp, iterations=cfg.qp_iterations, kappa=cfg.qp_kappa)
     nv, nt = topo.nv, topo.nu_act
     z = sol.z

@@ -1,9 +1,11 @@
 """Design parameters, robots and designs.
 
 A `Robot` is a parametric model: a static `Topology`, named `Parameter`s with units and
-bounds, and a pure function ``build(p) -> Geometry`` whose arrays are JAX functions of
-the full parameter vector p. A `Design` is a robot plus concrete parameter values and
-an optional fixed subset (the paper's "+" runs fix a2 = ξ = 0).
+bounds, a pure function ``build(p) -> Geometry`` whose arrays are JAX functions of the full
+parameter vector p, its stance rule (nominal standing height, an analytic first guess of the
+stance angles) and the hooks of robots with closed chains (guides, assembly modes). Everything
+below designs/ sees a robot only through these fields. A `Design` is a robot plus concrete
+parameter values and an optional fixed subset (the paper's "+" runs fix a2 = ξ = 0).
 """
 
 from __future__ import annotations
@@ -29,23 +31,6 @@ class Parameter:
     doc: str = ""
 
 
-@dataclass(frozen=True)
-class Guide:
-    """A redundant link that carries an exact parallelogram through its change point.
-
-    When all four pivots of a parallelogram line up (the change point), its two assembly
-    branches meet and the linkage as drawn can continue as an anti-parallelogram: an
-    uncontrolled degree of freedom. Builders add a redundant parallel link that holds only on
-    the parallelogram branch; kinematically it is the linear joint relation
-    Σ coef_j·q_j = const (const taken at the standing pose). Our simulator keeps the branch
-    by construction (loop projection from the previous state), so the guide is what the
-    exported MJCF needs to be the same mechanism.
-    """
-
-    name: str
-    joints: tuple[tuple[str, float], ...]  # (hinge name, coefficient)
-
-
 @dataclass(frozen=True, eq=False)  # robots are registry singletons: hashed by identity (jit caches key on them)
 class Robot:
     name: str
@@ -54,12 +39,23 @@ class Robot:
     parameters: tuple[Parameter, ...]
     build: Callable  # p (n_p,) -> Geometry, pure JAX
     initial_guess: Callable  # p (numpy) -> hinge angles (nj,) in the intended assembly mode; checks feasibility
+    nominal_height: float  # base height of the stance pose (feet on the ground under the hips), m
     presets: Mapping[str, Mapping[str, float]] = field(default_factory=dict)  # named initial designs
-    guides: Callable | None = None  # p (numpy) -> tuple[Guide, ...]: redundant parallelogram links (see Guide)
+    guides: Callable | None = None  # p (numpy) -> tuple[model.tree.Guide, ...]: redundant parallelogram links
+    # (topology, body positions (nb, 3), site positions (ns, 3)) -> {loop name: branch sign}: which
+    # assembly mode each closed chain is in, so the stance solve can refuse a silent switch
+    assembly_modes: Callable | None = None
 
     @property
     def names(self) -> tuple[str, ...]:
         return tuple(p.name for p in self.parameters)
+
+    def named(self, p) -> dict:
+        """The entries of a full parameter vector by name (NumPy or JAX): builders bind by name, so
+        reordering `parameters` cannot silently swap two lengths."""
+        if len(p) != len(self.parameters):
+            raise DesignError(f"robot {self.name} has {len(self.parameters)} parameters, got a vector of {len(p)}")
+        return {n: p[i] for i, n in enumerate(self.names)}
 
     def defaults(self) -> np.ndarray:
         return np.array([p.default for p in self.parameters])
@@ -75,6 +71,10 @@ class Robot:
             raise DesignError(
                 f"unknown parameter(s) {', '.join(unknown)} for robot {self.name}; valid: {', '.join(self.names)}"
             )
+        for name, v in values.items():
+            if isinstance(v, bool) or not isinstance(v, (int, float, np.floating, np.integer)):
+                raise DesignError(f"parameter {name} = {json.dumps(v) if _jsonable(v) else repr(v)} is not a number "
+                                  f"(SI units: m or rad)")
         p = np.array([float(values.get(par.name, par.default)) for par in self.parameters])
         self.check_bounds(p)
         return p
@@ -115,20 +115,42 @@ class Design:
         return {"robot": self.robot.name, "params": self.params}
 
 
+def _jsonable(v) -> bool:
+    try:
+        json.dumps(v)
+        return True
+    except (TypeError, ValueError):
+        return False
+
+
+def read_design_file(path: str | Path) -> dict:
+    """The checked content of a design file: ``{"robot": NAME (optional), "params": {name: value}}``."""
+    try:
+        data = json.loads(Path(path).read_text(encoding="utf-8"))
+    except UnicodeDecodeError:
+        raise DesignError(f"design file {path} is not UTF-8 text (expected JSON)") from None
+    except (OSError, json.JSONDecodeError) as e:
+        raise DesignError(f"cannot read design file {path}: {e}") from None
+    if not isinstance(data, dict) or not isinstance(data.get("params", {}), dict):
+        raise DesignError(f"design file {path}: expected a JSON object {{\"robot\": ..., \"params\": {{name: value}}}}")
+    unknown_keys = sorted(set(data) - {"robot", "params"})
+    if unknown_keys:
+        raise DesignError(f"design file {path}: unknown key(s) {', '.join(unknown_keys)}; valid: robot, params")
+    if "robot" in data and not isinstance(data["robot"], str):
+        raise DesignError(f"design file {path}: \"robot\" must be a robot's name, got {json.dumps(data['robot'])}")
+    return data
+
+
 def load_design(robot: Robot, path: str | Path | None = None, fixed=()) -> Design:
     """Design from a JSON file ``{"robot": ..., "params": {...}}`` (missing parameters: defaults)."""
     values: dict = {}
     if path is not None:
-        try:
-            data = json.loads(Path(path).read_text())
-        except (OSError, json.JSONDecodeError) as e:
-            raise DesignError(f"cannot read design file {path}: {e}") from None
-        if not isinstance(data, dict) or not isinstance(data.get("params", {}), dict):
-            raise DesignError(f"design file {path}: expected {{'robot': ..., 'params': {{name: value}}}}")
-        unknown_keys = sorted(set(data) - {"robot", "params"})
-        if unknown_keys:
-            raise DesignError(f"design file {path}: unknown key(s) {', '.join(unknown_keys)}; valid: robot, params")
+        data = read_design_file(path)
         if data.get("robot", robot.name) != robot.name:
             raise DesignError(f"design file {path} is for robot {data['robot']!r}, not {robot.name!r}")
         values = data.get("params", {})
+        try:
+            return Design(robot, robot.vector(values), frozenset(fixed))
+        except DesignError as e:
+            raise DesignError(f"design file {path}: {e}") from None
     return Design(robot, robot.vector(values), frozenset(fixed))

@@ -40,7 +40,7 @@ def _make(name: str, knee_fraction: float, description: str) -> Robot:
         p = jnp.asarray(p, dtype=float)
         bodies, sites = [base_body()], []
         for leg in LEGS:
-            femur = p[0] if leg[0] == "H" else jnp.asarray(FRONT_FEMUR)
+            femur = robot.named(p)["p1"] if leg[0] == "H" else jnp.asarray(FRONT_FEMUR)
             b, s = two_link_geometry(leg, femur, knee_fraction)
             bodies += b
             sites += s
@@ -49,7 +49,7 @@ def _make(name: str, knee_fraction: float, description: str) -> Robot:
     def initial_guess(p):
         q = []
         for leg in LEGS:
-            femur = float(p[0]) if leg[0] == "H" else FRONT_FEMUR
+            femur = float(robot.named(p)["p1"]) if leg[0] == "H" else FRONT_FEMUR
             try:
                 phi_f, phi_s = two_link_ik(femur, L0 - femur, NOMINAL_HEIGHT - FOOT_RADIUS)
             except InfeasibleDesignError as e:
@@ -57,7 +57,9 @@ def _make(name: str, knee_fraction: float, description: str) -> Robot:
             q += [0.0, phi_f + np.pi / 2, phi_s - phi_f]
         return np.array(q)
 
-    return Robot(name, description, topo, PARAMETERS, build, initial_guess, presets={"initial": {"p1": 0.28}})
+    robot = Robot(name, description, topo, PARAMETERS, build, initial_guess, NOMINAL_HEIGHT,
+                  presets={"initial": {"p1": 0.28}})
+    return robot
 
 
 DOG_V2 = _make("dog-v2", 0.0, "Dog V2, Table II baseline: two-link legs, femur = shank = 0.28 m, massless actuators")

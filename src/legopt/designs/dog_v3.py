@@ -26,8 +26,8 @@ import jax.numpy as jnp
 import numpy as np
 
 from ..errors import InfeasibleDesignError
-from ..model.tree import PITCH_AXIS, ROLL_AXIS
-from .base import Guide, Parameter, Robot
+from ..model.tree import PITCH_AXIS, ROLL_AXIS, Guide
+from .base import Parameter, Robot
 from .quadruped import (
     DOWN,
     FOOT_RADIUS,
@@ -119,8 +119,9 @@ TOPOLOGY = assemble_topology(
 
 
 def _lengths(p):
-    a1, a2, a3, a4, a5, xi, b1, b2, b3, b4 = (p[i] for i in range(10))
-    return dict(a1=a1, a2=a2, a3=a3, a4=a4, a5=a5, xi=xi, b1=b1, b2=b2, b3=b3, b4=b4, f=L0 - a3 - b2)
+    """The parameters by name (NumPy or JAX), plus the foot segment f = L0 − a3 − b2."""
+    g = dict(zip(NAMES, (p[i] for i in range(len(NAMES)))))
+    return g | {"f": L0 - g["a3"] - g["b2"]}
 
 
 _REF = _lengths(np.array([p.default for p in PARAMETERS]))
@@ -265,17 +266,24 @@ def guides(p, tol: float = PARALLELOGRAM_TOL) -> tuple[Guide, ...]:
     return tuple(out)
 
 
-def assembly_mode(pos):
-    """Branch signs of each hind-leg loop from world positions of its points (dict name → (3,)).
+def assembly_modes(topo, body_p, site_p) -> dict[str, float]:
+    """Branch sign of each hind-leg loop from the world positions of its points (the Robot hook).
 
-    Upper: which side of T→D the crank tip C lies on; lower: which side of P→E the point G lies on.
+    Upper five-bar: which side of T→D the crank tip C lies on; lower four-bar: which side of P→E
+    the point G lies on.
     """
 
     def side(a, b, c):
         u, v = (b - a)[[0, 2]], (c - a)[[0, 2]]
         return float(np.sign(u[0] * v[1] - u[1] * v[0]))
 
-    return side(pos["T"], pos["D"], pos["C"]), side(pos["P"], pos["E"], pos["G"])
+    out = {}
+    for leg in (leg for leg in LEGS if leg[0] == "H"):
+        b = lambda n: np.asarray(body_p[topo.body_names.index(f"{leg}_{n}")])  # noqa: E731
+        s = lambda n: np.asarray(site_p[topo.site_names.index(f"{leg}_{n}")])  # noqa: E731
+        out[f"{leg}_upper_five_bar"] = side(b("crank"), s("knee_lever"), b("upper_coupler"))
+        out[f"{leg}_lower_four_bar"] = side(b("foot"), b("lower_coupler"), s("ankle_lever"))
+    return out
 
 
 DOG_V3 = Robot(
@@ -285,6 +293,8 @@ DOG_V3 = Robot(
     PARAMETERS,
     build,
     initial_guess,
+    NOMINAL_HEIGHT,
     presets=PRESETS,
     guides=guides,
+    assembly_modes=assembly_modes,
 )

@@ -25,7 +25,7 @@ M0 = 2.37  # leg mass below HAA
 ROD_RADIUS = 0.02
 FOOT_RADIUS = 0.02
 NOMINAL_HEIGHT = 0.48
-TORQUE_LIMIT = 60.0
+TORQUE_LIMIT = 60.0  # N m, every actuator
 DOWN = -jnp.pi / 2  # planar angle of a link's main axis in its own frame
 
 
@@ -104,6 +104,8 @@ def assemble_topology(name: str, templates: dict[str, LegTemplate]) -> Topology:
         site_names=tuple(sites),
         site_bodies=tuple(site_bodies),
         feet=tuple(feet),
+        legs=LEGS,
+        torque_limits=(TORQUE_LIMIT,) * sum(actuated),
         loops=tuple(loops),
         foot_radius=FOOT_RADIUS,
         base_size=BASE_SIZE,

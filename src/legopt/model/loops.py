@@ -19,12 +19,9 @@ from typing import NamedTuple
 
 import jax.numpy as jnp
 import numpy as np
+from jax.scipy.linalg import cho_factor, cho_solve
 
 from .tree import PITCH_AXIS, Geometry, Topology
-
-# Baumgarte stabilisation (paper §V-A; Siciliano & Khatib eq. 2.110): f̈ + 2α ḟ + β² f = 0.
-BAUMGARTE_ALPHA = 20.0
-BAUMGARTE_BETA = 20.0
 
 
 @dataclass(frozen=True)
@@ -127,14 +124,50 @@ def loop_bias(topo: Topology, geom: Geometry, q, u):
     return -jnp.stack([jnp.sum(jnp.cos(alpha) * ell * rate2, -1), jnp.sum(jnp.sin(alpha) * ell * rate2, -1)], 1).reshape(-1)
 
 
-def baumgarte_rhs(topo: Topology, geom: Geometry, q, u, alpha=BAUMGARTE_ALPHA, beta=BAUMGARTE_BETA, jdu_weight=1.0):
-    """w of the stabilised acceleration form J u̇ = −c·J̇u − 2α J u − β² f (eq. 4 with Baumgarte).
+def baumgarte_rhs(topo: Topology, geom: Geometry, q, u, h: float, jdu_weight: float = 0.5):
+    """w of the stabilised acceleration form J u̇ = −c·J̇u − 2α J u − β² f (eq. 4 with Baumgarte,
+    paper §V-A; Siciliano & Khatib eq. 2.110), with the gains of a step h of semi-implicit Euler.
 
-    c = 1 is Baumgarte's continuous-time form; see `WBCConfig` for the discrete-time choice.
+    That integrator moves q with u_{k+1}, the velocity of the step's midpoint, so c = ½, 2α = 1/h
+    and β² = 1/h² make f(q_{k+1}) = O(h³): the step closes the loop it starts from (continuous-time
+    Baumgarte, c = 1 with fixed α, β, let the chains open by ~1 mm at a power trot).
     """
     J = loop_jacobian(topo, geom, q)
     f = closure(topo, geom, q).reshape(-1)
-    return -jdu_weight * loop_bias(topo, geom, q, u) - 2.0 * alpha * (J @ u) - beta**2 * f
+    rate = 1.0 / h  # 2α = β = 1/h
+    return -jdu_weight * loop_bias(topo, geom, q, u) - rate * (J @ u) - rate**2 * f
+
+
+def project(topo: Topology, geom: Geometry, q):
+    """Post-stabilisation: one Gauss–Newton step of the closures, q ← q − J⁺ f(q) (minimum norm).
+
+    The Baumgarte rows keep f(q_{k+1}) = O(h³); this removes the rest (residual O(f²)), so the
+    chains stay closed to ~1e-9 m over a whole run. The base columns of J_CKC are zero.
+    """
+    if not topo.loops:
+        return q
+    J = loop_jacobian(topo, geom, q)[:, 6:]
+    f = closure(topo, geom, q).reshape(-1)
+    # J Jᵀ is symmetric positive definite (the chains are independent): Cholesky, not LU,
+    # whose pivoting took ~80 more small XLA operations per step, in each pass.
+    return q.at[7:].add(-J.T @ cho_solve(cho_factor(J @ J.T), f))
+
+
+def consistent_state(topo: Topology, geom: Geometry, q, u):
+    """A measured state mapped onto the rigid-loop manifold: q ← q − J⁺ f (`project`), u ← u − J⁺ J u.
+
+    A simulator with soft loop constraints (MuJoCo's connect equalities) leaves small closure
+    gaps f and gap rates J u (~0.1 mm, ~mm/s); Baumgarte gains of 1/h² turn them into large
+    accelerations where a chain passes near its singular pose. A real robot does not measure its
+    passive joints either: it computes them from the actuated encoders through the closures.
+    This is the minimum-norm version over all hinges (well conditioned where the passive-joint
+    Jacobian alone is not).
+    """
+    if not topo.loops:
+        return q, u
+    q = project(topo, geom, q)
+    J = loop_jacobian(topo, geom, q)[:, 6:]
+    return q, u.at[6:].add(-J.T @ jnp.linalg.solve(J @ J.T, J @ u[6:]))
 
 
 def condition_numbers(topo: Topology, geom: Geometry, q):

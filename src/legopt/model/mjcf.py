@@ -5,12 +5,11 @@ explicit inertials (geoms carry no mass), sphere point feet that alone collide a
 with the ground, closed loops as site-based `connect` equalities (site anchors follow
 the bodies; body anchors would be frozen at compile time), the redundant links of exact
 parallelograms (`designs.base.Guide`) as fixed tendons held at their standing length,
-torque motors limited to ±60 N m on the actuated hinges, and a keyframe `home` with the
-solved standing state.
+torque motors on the actuated hinges limited to the topology's torque limits, and a keyframe
+`home` with the given standing state (`legopt.export` solves it for a design).
 
-Only `export_design` adds a design's guides (`to_mjcf` takes them as an argument). They are
-massless and kinematic (a real second coupler would add its mass), and like the loops they
-keep MuJoCo's default softness here; `validate.mujoco_loop.ModelTuning` stiffens both.
+Guides are massless and kinematic (a real second coupler would add its mass), and like the
+loops they keep MuJoCo's default softness here; `validate.model.ModelTuning` stiffens both.
 """
 
 from __future__ import annotations
@@ -18,7 +17,6 @@ from __future__ import annotations
 import numpy as np
 from xml.sax.saxutils import quoteattr
 
-from ..designs.quadruped import TORQUE_LIMIT
 from .tree import Geometry, Topology, joint_positions, site_positions_local
 
 FRICTION = 0.7
@@ -81,10 +79,9 @@ def to_mjcf(topo: Topology, geom: Geometry, home_qpos=None, timestep: float = TI
     )
     tendons, guide_eqs = _guides(topo, guides, home_qpos)
     actuators = "\n".join(
-        f'    <motor name={quoteattr(topo.joint_names[i - 1])} joint={quoteattr(topo.joint_names[i - 1])} '
-        f'ctrlrange="{-TORQUE_LIMIT:g} {TORQUE_LIMIT:g}" ctrllimited="true"/>'
-        for i in range(1, topo.nb)
-        if topo.actuated[i]
+        f'    <motor name={quoteattr(topo.joint_names[d - 6])} joint={quoteattr(topo.joint_names[d - 6])} '
+        f'ctrlrange="{_f([-limit, limit])}" ctrllimited="true"/>'
+        for d, limit in zip(topo.actuated_dofs, topo.torque_limits)
     )
     key = ""
     if home_qpos is not None:
@@ -132,12 +129,3 @@ def _guides(topo: Topology, guides, home_qpos) -> tuple[str, str]:
         eqs.append(f'\n    <tendon name={quoteattr(g.name)} tendon1={quoteattr(g.name)} polycoef="{_f([length, 0, 0, 0, 0])}"/>')
     return "  <tendon>\n" + "\n".join(tendons) + "\n  </tendon>\n", "".join(eqs)
 
-
-def export_design(robot, p) -> str:
-    """MJCF of a design with keyframe `home` at its solved standing state (and its guides, if any)."""
-    from ..sim.initial_state import solve_initial_state
-
-    p = np.asarray(p, dtype=float)
-    report = solve_initial_state(robot, p)
-    guides = robot.guides(p) if robot.guides is not None else ()
-    return to_mjcf(robot.topology, robot.build(p), home_qpos=report.q0, guides=guides)

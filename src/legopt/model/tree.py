@@ -48,6 +48,23 @@ class Loop:
 
 
 @dataclass(frozen=True)
+class Guide:
+    """A redundant link that carries an exact parallelogram through its change point.
+
+    When all four pivots of a parallelogram line up (the change point), its two assembly
+    branches meet and the linkage as drawn can continue as an anti-parallelogram: an
+    uncontrolled degree of freedom. A builder adds a redundant parallel link that holds only on
+    the parallelogram branch; kinematically it is the linear joint relation
+    Σ coef_j·q_j = const (const taken at the standing pose). Our simulator keeps the branch
+    by construction (loop projection from the previous state), so the guide is what the
+    exported MJCF needs to be the same mechanism.
+    """
+
+    name: str
+    joints: tuple[tuple[str, float], ...]  # (hinge name, coefficient)
+
+
+@dataclass(frozen=True)
 class Topology:
     name: str
     body_names: tuple[str, ...]
@@ -57,7 +74,9 @@ class Topology:
     actuated: tuple[bool, ...]  # per body (body 0: False)
     site_names: tuple[str, ...]
     site_bodies: tuple[int, ...]
-    feet: tuple[int, ...]  # site indices of the point feet, ordered FL, FR, HL, HR
+    feet: tuple[int, ...]  # site indices of the point feet, one per leg
+    legs: tuple[str, ...]  # the legs' names, ordered like `feet` (e.g. FL, FR, HL, HR)
+    torque_limits: tuple[float, ...]  # |τ| bound of each actuated hinge, N m, in `actuated_dofs` order
     loops: tuple[Loop, ...] = ()
     foot_radius: float = 0.02
     base_size: tuple[float, float, float] = (0.70, 0.26, 0.14)
@@ -65,6 +84,11 @@ class Topology:
     def __post_init__(self):
         if len(self.joint_names) != self.nb - 1:
             raise ValueError("one joint name per non-base body")
+        if len(self.legs) != len(self.feet):
+            raise ValueError(f"{len(self.feet)} feet but {len(self.legs)} leg names")
+        if len(self.torque_limits) != self.nu_act or not all(t > 0 for t in self.torque_limits):
+            raise ValueError(f"need one positive torque limit per actuated joint ({self.nu_act}), "
+                             f"got {self.torque_limits}")
         if self.parents[0] != -1:
             raise ValueError("body 0 must be the floating base")
         for i, par in enumerate(self.parents[1:], start=1):
@@ -99,6 +123,17 @@ class Topology:
     @property
     def nu_act(self) -> int:
         return len(self.actuated_dofs)
+
+    @property
+    def hip_bodies(self) -> tuple[int, ...]:
+        """Per foot, the first body of its leg (the base's child it hangs from: the hip)."""
+        return tuple(self.ancestors(self.site_bodies[s])[-2] for s in self.feet)
+
+    def leg_bodies(self, leg: str) -> list[int]:
+        """The bodies of leg `leg` (the hip's subtree), in tree order."""
+        if leg not in self.legs:
+            raise KeyError(leg)
+        return sorted(self.subtree(self.hip_bodies[self.legs.index(leg)]))
 
     def subtree(self, i: int) -> set[int]:
         out = {i}

@@ -3,12 +3,13 @@
     L(p) = Σ_t w_t · loss_t(p) / Σ_t w_t  +  μ_m · barrier(1/κ(J_CKC) along the rollouts)
 
 with loss_t the chosen metric m (SMAV, −PQ or PZR) of task t's closed-loop rollout and
-μ_m = barrier_weight · METRIC_SCALE[m] (metrics.condition_barrier).
+μ_m = barrier_weight · scale_m (metrics.Metric.scale, metrics.condition_barrier).
 
 * ``forward`` — `jax.jacfwd`: the paper's direct sensitivity analysis (eq. 12), one
   tangent per free parameter pushed through x0(p) (eq. 9) and all N steps;
 * ``reverse`` — `jax.grad`: the adjoint, one backward sweep whatever n_p is;
-* ``fd`` — double-sided central differences, the paper's method: 2·n_p rollouts. The
+* ``fd`` — double-sided central differences, the paper's method: 2·n_p rollouts (one-sided of
+  second order for a parameter within a step of its bound). The
   step is FD_STEP = 1e-5 (m or rad) per parameter: the rollout is accurate to ~1e-12, so
   truncation (∝ step²) and round-off (∝ 1e-12 / step) balance near 1e-5 for lengths of
   0.05–0.4 m on short horizons. Over the full 508 steps the loss is rugged on a 1e-6…1e-5
@@ -26,8 +27,9 @@ metric and every fixed subset — the six Table II runs of Dog V3 compile once.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field, replace
-from functools import cached_property, lru_cache
+from functools import cached_property, partial
 
 import jax
 import jax.numpy as jnp
@@ -37,14 +39,12 @@ from .. import metrics as mt
 from ..control import planner as pl
 from ..control.wbc import WBCConfig
 from ..designs.base import Robot
-from ..sim.evaluate import TASKS, WEIGHTS
-from ..sim.initial_state import solve_initial_state
-from ..sim.rollout import N, simulate, task_params
+from ..errors import ConfigError, DesignError
+from ..sim import tasks as tk
+from ..sim.initial_state import initial_state, solve_initial_state
+from ..sim.rollout import simulate
 
 MODES = ("forward", "reverse", "fd")
-# The barrier's weight is given relative to each metric's scale — Dog V2's values in the paper's
-# Table II (1183 N²m², −427 W², 24 W) — so one μ means the same push whichever metric is optimized.
-METRIC_SCALE = {"smav": 1000.0, "pq": 1000.0, "pzr": 25.0}
 FD_STEP = 1e-5
 
 
@@ -53,22 +53,27 @@ class ObjectiveSpec:
     """What is optimized: metric, tasks (weights of Table I), horizon, barrier, controller."""
 
     metric: str = "smav"
-    tasks: tuple[str, ...] = TASKS
-    steps: int = N
+    tasks: tuple[str, ...] = tk.DEFAULT
+    steps: int = tk.N
     barrier: bool = True
     cond_threshold: float = 50.0  # κ(J_CKC) above which the barrier acts
     cond_max: float = 500.0  # where the (unrelaxed) barrier would be infinite
-    barrier_weight: float = 1.0  # μ, relative to the metric's scale (METRIC_SCALE)
+    barrier_weight: float = 1.0  # μ, relative to the metric's scale (metrics.Metric.scale)
     barrier_delta: float = 1e-3  # relaxation width δ of the log-barrier, in units of 1/κ
     wbc: WBCConfig = field(default_factory=WBCConfig)
     gait: pl.GaitConfig = field(default_factory=pl.GaitConfig)
 
     def __post_init__(self):
-        if self.metric not in mt.METRICS:
-            raise ValueError(f"unknown metric {self.metric!r}; valid: {', '.join(mt.METRICS)}")
-        bad = [t for t in self.tasks if t not in TASKS]
-        if bad:
-            raise ValueError(f"unknown task(s) {', '.join(bad)}; valid: {', '.join(TASKS)}")
+        mt.metric(self.metric)
+        tk.tasks(self.tasks)
+        if isinstance(self.steps, bool) or not isinstance(self.steps, int) or self.steps < 1:
+            raise ConfigError(f"steps must be a whole number ≥ 1, got {self.steps!r}")
+        for name in ("cond_threshold", "cond_max", "barrier_weight", "barrier_delta"):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0:
+                raise ConfigError(f"{name} must be a finite number ≥ 0, got {v!r}")
+        if not 1.0 <= self.cond_threshold < self.cond_max:
+            raise ConfigError(f"need 1 ≤ cond_threshold < cond_max, got {self.cond_threshold:g} and {self.cond_max:g}")
 
 
 def design_losses(robot: Robot, spec: ObjectiveSpec, p, guess, s0: bool = True):
@@ -79,61 +84,60 @@ def design_losses(robot: Robot, spec: ObjectiveSpec, p, guess, s0: bool = True):
     showing that eq. 9 matters.
     """
     topo = robot.topology
-    if s0:
-        sim = lambda task: simulate(robot, p, guess, task, spec.steps, spec.wbc, spec.gait)  # noqa: E731
-    else:
-        from ..sim import initial_state as ist
-
-        q0 = jax.lax.stop_gradient(ist.initial_state(robot, p, guess)[0])
-        sim = lambda task: simulate(robot, p, guess, task, spec.steps, spec.wbc, spec.gait, x0=q0)  # noqa: E731
-    trajs = jax.vmap(sim)(task_params(list(spec.tasks)))
-    w = jnp.array([WEIGHTS[t] for t in spec.tasks])
+    x0 = None if s0 else jax.lax.stop_gradient(initial_state(robot, p, guess)[0])
+    sim = lambda ref: simulate(robot, p, guess, ref, spec.steps, spec.wbc, spec.gait, x0=x0)  # noqa: E731
+    trajs = jax.vmap(sim)(tk.reference(spec.tasks))
+    w = jnp.array(tk.weights(spec.tasks))
     w = w / jnp.sum(w)
-    per_task = jax.vmap(lambda u, tau: jnp.stack([mt.smav(tau), mt.pq(u, tau, topo.actuated_dofs),
-                                                    mt.pzr(u, tau, topo.actuated_dofs)]))(trajs.u, trajs.tau)
-    weighted = w @ per_task  # (smav, pq, pzr)
+    names = tuple(mt.METRICS)
+    per_task = jax.vmap(lambda u, tau: jnp.stack([mt.value(n, u, tau, topo.actuated_dofs) for n in names]))(
+        trajs.u, trajs.tau)
+    weighted = w @ per_task  # one entry per metric
     barrier = jnp.zeros(())
     if spec.barrier and topo.loops:
         barrier = mt.condition_barrier(trajs.loop_cond, spec.cond_threshold, spec.cond_max,
                                        spec.barrier_weight, spec.barrier_delta)
-    aux = {"smav": weighted[0], "pq": weighted[1], "pzr": weighted[2], "barrier": barrier,  # × METRIC_SCALE in L
+    aux = {**dict(zip(names, weighted)), "barrier": barrier,  # × Metric.scale in L
            "cond_max": jnp.max(trajs.loop_cond, initial=0.0),
            # worst QP residuals over all steps and tasks: the optimizer rejects a non-converged rollout
            "qp_primal_max": jnp.max(trajs.qp_primal), "qp_dual_max": jnp.max(trajs.qp_dual)}
-    scale = jnp.array([METRIC_SCALE[m] for m in mt.METRICS])
-    return jnp.stack([weighted[0], -weighted[1], weighted[2]]) + scale * barrier, aux
+    sense = jnp.array([mt.METRICS[n].sense for n in names])
+    scale = jnp.array([mt.METRICS[n].scale for n in names])
+    return sense * weighted + scale * barrier, aux
 
 
 def design_loss(robot: Robot, spec: ObjectiveSpec, p, guess, s0: bool = True):
     """L(p) of spec.metric and its parts (weighted metrics, barrier)."""
     losses, aux = design_losses(robot, spec, p, guess, s0)
-    return losses[mt.METRICS.index(spec.metric)], aux
+    return losses[list(mt.METRICS).index(spec.metric)], aux
 
 
 def metric_weights(metric: str):
     """One-hot weight selecting `metric`'s loss from the vector of design_losses."""
-    return jnp.asarray(np.eye(len(mt.METRICS))[mt.METRICS.index(metric)])
+    return jnp.asarray(np.eye(len(mt.METRICS))[list(mt.METRICS).index(metric)])
 
 
-@lru_cache(maxsize=None)
-def _compiled(robot: Robot, spec: ObjectiveSpec):
-    """value, reverse and forward functions of (p or x, …, w, guess), jitted once per robot and spec
-    (spec.metric is normalised away by the caller: w selects the metric at run time)."""
+# Compiled once per robot and spec (JAX's own cache, keyed on the static arguments); spec.metric is
+# normalised away by the caller and w selects the metric at run time, so the six Table II runs of
+# Dog V3 compile once.
+def _weighted(robot, spec, p, w, guess):
+    losses, aux = design_losses(robot, spec, p, guess)
+    return w @ losses, aux
 
-    def f(p, w, guess):
-        losses, aux = design_losses(robot, spec, p, guess)
-        return w @ losses, aux
 
-    def forward(x, base, idx, w, guess):
-        # the loss rides along as aux, so the primal is computed once beside the n_free tangents
-        def fx(x):
-            val, aux = f(base.at[idx].set(x), w, guess)
-            return val, (val, aux)
+_value = jax.jit(_weighted, static_argnums=(0, 1))
+_value_and_grad = jax.jit(jax.value_and_grad(_weighted, argnums=2, has_aux=True), static_argnums=(0, 1))
 
-        g, (val, aux) = jax.jacfwd(fx, has_aux=True)(x)
-        return (val, aux), g
 
-    return jax.jit(f), jax.jit(jax.value_and_grad(f, has_aux=True)), jax.jit(forward)
+@partial(jax.jit, static_argnums=(0, 1))
+def _forward(robot, spec, x, base, idx, w, guess):
+    # the loss rides along as aux, so the primal is computed once beside the n_free tangents
+    def fx(x):
+        val, aux = _weighted(robot, spec, base.at[idx].set(x), w, guess)
+        return val, (val, aux)
+
+    g, (val, aux) = jax.jacfwd(fx, has_aux=True)(x)
+    return (val, aux), g
 
 
 @dataclass(frozen=True, eq=False)
@@ -158,8 +162,8 @@ class Objective:
         return jnp.asarray(self.base, dtype=float).at[self._free_idx].set(x)
 
     @cached_property
-    def _fns(self):
-        return _compiled(self.robot, replace(self.spec, metric=mt.METRICS[0]))
+    def _spec(self):
+        return replace(self.spec, metric=next(iter(mt.METRICS)))
 
     @cached_property
     def _w(self):
@@ -172,28 +176,45 @@ class Objective:
         return jnp.asarray(self.robot.initial_guess(p))
 
     def value(self, x) -> tuple[float, dict]:
-        val, aux = self._fns[0](self.full(jnp.asarray(x, dtype=float)), self._w, self.guess(x))
+        val, aux = _value(self.robot, self._spec, self.full(jnp.asarray(x, dtype=float)), self._w, self.guess(x))
         return float(val), {k: float(v) for k, v in aux.items()}
+
+    def fd_gradient(self, x, step: float = FD_STEP):
+        """(L, aux, dL/dx, schemes) by finite differences of `step`: central where x ± step lies inside
+        the bounds, else one-sided of second order, (−3L(x) + 4L(x ± step) − L(x ± 2 step)) / (±2 step)
+        (schemes[name] says which: "central", "forward" or "backward")."""
+        x = np.asarray(x, dtype=float)
+        lo, hi = (b[self._free_idx] for b in self.robot.bounds())
+        val, aux = self.value(x)
+        g, schemes = np.zeros_like(x), {}
+        for i, name in enumerate(self.free):
+            e = np.zeros_like(x)
+            e[i] = step
+            if x[i] - step >= lo[i] and x[i] + step <= hi[i]:
+                schemes[name] = "central"
+                g[i] = (self.value(x + e)[0] - self.value(x - e)[0]) / (2 * step)
+            else:
+                sign = 1.0 if x[i] + 2 * step <= hi[i] else -1.0
+                if not lo[i] <= x[i] + sign * 2 * step <= hi[i]:
+                    raise DesignError(f"parameter {name}: its range [{lo[i]:g}, {hi[i]:g}] is narrower than "
+                                      f"two finite-difference steps of {step:g}")
+                schemes[name] = "forward" if sign > 0 else "backward"
+                g[i] = (-3 * val + 4 * self.value(x + sign * e)[0] - self.value(x + 2 * sign * e)[0]) / (2 * sign * step)
+        return val, aux, g, schemes
 
     def value_and_grad(self, x, mode: str = "reverse"):
         """(L, aux, dL/dx) with dL/dx over the free parameters, in the given mode."""
         x = np.asarray(x, dtype=float)
         if mode == "reverse":  # the adjoint costs the same for all n_p: differentiate the full vector
-            (val, aux), g = self._fns[1](self.full(jnp.asarray(x)), self._w, self.guess(x))
+            (val, aux), g = _value_and_grad(self.robot, self._spec, self.full(jnp.asarray(x)), self._w, self.guess(x))
             g = np.asarray(g)[self._free_idx]
         elif mode == "forward":
-            (val, aux), g = self._fns[2](jnp.asarray(x), jnp.asarray(self.base, dtype=float),
-                                         jnp.asarray(self._free_idx), self._w, self.guess(x))
+            (val, aux), g = _forward(self.robot, self._spec, jnp.asarray(x), jnp.asarray(self.base, dtype=float),
+                                     jnp.asarray(self._free_idx), self._w, self.guess(x))
         elif mode == "fd":
-            val, aux = self.value(x)
-            g = np.zeros_like(x)
-            for i in range(len(x)):
-                e = np.zeros_like(x)
-                e[i] = FD_STEP
-                g[i] = (self.value(x + e)[0] - self.value(x - e)[0]) / (2 * FD_STEP)
-            return float(val), aux, g
+            return self.fd_gradient(x)[:3]
         else:
-            raise ValueError(f"unknown gradient mode {mode!r}; valid: {', '.join(MODES)}")
+            raise ConfigError(f"unknown gradient mode {mode!r}; valid: {', '.join(MODES)}")
         return float(val), {k: float(v) for k, v in aux.items()}, np.asarray(g)
 
 
@@ -201,7 +222,7 @@ def make_objective(robot: Robot, spec: ObjectiveSpec, p, fixed=()) -> Objective:
     fixed = frozenset(fixed)
     unknown = sorted(fixed - set(robot.names))
     if unknown:
-        from ..errors import DesignError
-
         raise DesignError(f"cannot fix unknown parameter(s) {', '.join(unknown)}; valid: {', '.join(robot.names)}")
+    if fixed >= set(robot.names):
+        raise DesignError(f"every parameter of {robot.name} is fixed ({', '.join(robot.names)}): nothing to optimize")
     return Objective(robot, spec, np.asarray(p, dtype=float), fixed)

@@ -9,9 +9,11 @@
       result.json        status, message, counts, initial and final design (when finished)
       design.json        the optimized design, loadable with --design
       design.xml         its MJCF
+      .config.json       the configuration as the run started (resume refuses an edited config.json)
 
 A killed run loses at most the evaluation in flight: `--resume` replays the journal
-through the (deterministic) optimizer and continues from where it stopped.
+through the (deterministic) optimizer and continues from where it stopped. Every file is
+strict JSON (no NaN: a refused point's figures are null, and its record says why).
 """
 
 from __future__ import annotations
@@ -23,10 +25,26 @@ from contextlib import contextmanager
 from pathlib import Path
 
 from ..errors import LegoptError
+from ..files import strict, write_text
 
 FORMAT = "legopt-run/1"
-CONFIG, EVALS, ITERS, RESULT, DESIGN, MJCF = (
-    "config.json", "evaluations.jsonl", "iterations.jsonl", "result.json", "design.json", "design.xml")
+CONFIG, EVALS, ITERS, RESULT, DESIGN, MJCF, FROZEN = (
+    "config.json", "evaluations.jsonl", "iterations.jsonl", "result.json", "design.json", "design.xml", ".config.json")
+
+
+def dumps(obj, **kw) -> str:
+    """Strict JSON (what a browser's JSON.parse accepts): NaN or ±inf anywhere is written as null."""
+    return json.dumps(strict(obj), allow_nan=False, **kw)
+
+
+def _differences(a, b, prefix="") -> list[str]:
+    """Dotted keys whose values differ between two JSON objects."""
+    if isinstance(a, dict) and isinstance(b, dict):
+        out = []
+        for k in sorted(set(a) | set(b)):
+            out += _differences(a.get(k), b.get(k), f"{prefix}{k}.")
+        return out
+    return [] if a == b else [f"{prefix[:-1]} ({json.dumps(b)} → {json.dumps(a)})"]
 
 
 class RunError(LegoptError):
@@ -49,16 +67,16 @@ def _read_jsonl(path: Path) -> list[dict]:
 
 
 def _repair_jsonl(path: Path) -> None:
-    """Rewrite `path` with its complete records only, each ending in a newline (atomic)."""
+    """Rewrite `path` with its complete records only, each ending in a newline (atomic); the
+    complete lines are kept verbatim."""
     if not path.exists():
         return
     text = path.read_text()
-    records = _read_jsonl(path)
-    fixed = "".join(json.dumps(r) + "\n" for r in records)
+    lines = text.splitlines()
+    n = len(_read_jsonl(path))  # raises on a corrupted line other than the last
+    fixed = "".join(line + "\n" for line in lines[:n])
     if fixed != text:
-        tmp = path.with_suffix(path.suffix + ".tmp")
-        tmp.write_text(fixed)
-        tmp.replace(path)
+        write_text(path, fixed)
 
 
 class RunStore:
@@ -74,6 +92,7 @@ class RunStore:
                            f"pass --resume to continue it, or choose another --out")
         store.path.mkdir(parents=True, exist_ok=True)
         store._write_json(CONFIG, {"format": FORMAT, **config})
+        store._write_json(FROZEN, {"format": FORMAT, **config})
         return store
 
     @classmethod
@@ -97,6 +116,17 @@ class RunStore:
     @property
     def config(self) -> dict:
         return json.loads((self.path / CONFIG).read_text())
+
+    def check_config(self) -> None:
+        """Refuse a config.json changed since the run started: a resumed run would mix two objectives
+        (folders written before the frozen copy existed are not checked)."""
+        frozen = self.path / FROZEN
+        if not frozen.exists():
+            return
+        diff = _differences(self.config, json.loads(frozen.read_text()))
+        if diff:
+            raise RunError(f"{self.path / CONFIG} was changed since the run started ({'; '.join(diff)}): a resumed "
+                           f"run must keep its configuration; restore it, or start a new run in another folder")
 
     def evaluations(self) -> list[dict]:
         return _read_jsonl(self.path / EVALS)
@@ -127,7 +157,7 @@ class RunStore:
 
     def _append(self, name: str, record: dict) -> None:
         with open(self.path / name, "a") as f:
-            f.write(json.dumps(record) + "\n")
+            f.write(dumps(record) + "\n")
             f.flush()
             os.fsync(f.fileno())  # a checkpoint is only one if it survives a kill
 
@@ -138,11 +168,9 @@ class RunStore:
         self._append(ITERS, record)
 
     def _write_json(self, name: str, data: dict) -> None:
-        tmp = self.path / (name + ".tmp")
-        tmp.write_text(json.dumps(data, indent=2) + "\n")
-        tmp.replace(self.path / name)  # atomic: never a half-written result
+        write_text(self.path / name, dumps(data, indent=2) + "\n")  # atomic: never a half-written result
 
     def write_result(self, result: dict, design: dict, mjcf: str) -> None:
         self._write_json(DESIGN, design)
-        (self.path / MJCF).write_text(mjcf)
+        write_text(self.path / MJCF, mjcf)
         self._write_json(RESULT, result)

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..errors import DesignError
 from ..model import dynamics as dyn
 from ..sim.initial_state import solve_initial_state
 
@@ -21,12 +22,9 @@ def leg_segments(robot, p, leg: str = "HL"):
     kin = dyn.kinematics(topo, geom, q0)
     body_p = np.asarray(kin.p)
     site_p = np.asarray(dyn.site_positions(topo, geom, q0, kin))
-    legs = [i for i in range(1, topo.nb) if topo.body_names[i].startswith(leg + "_")]
-    if not legs:
-        from ..errors import DesignError
-
-        valid = sorted({n.split("_")[0] for n in topo.body_names[1:]})
-        raise DesignError(f"robot {robot.name} has no leg {leg!r}; valid: {', '.join(valid)}")
+    if leg not in topo.legs:
+        raise DesignError(f"robot {robot.name} has no leg {leg!r}; valid: {', '.join(topo.legs)}")
+    legs = topo.leg_bodies(leg)
     hip = body_p[legs[0]]
     xz = lambda v: (float(v[0] - hip[0]), float(v[2] - hip[2]))  # noqa: E731
     segs = []

@@ -8,41 +8,47 @@ import csv
 import io
 from pathlib import Path
 
-from ..optimize.lbfgs import load_config
+from .. import metrics as mt
+from ..designs import BASELINE_ROBOT, get_robot
+from ..optimize.config import load_config
 from ..optimize.store import RunError, RunStore
+from ..sim import tasks as tk
 
-METRIC_ROWS = (("smav", "SMAV (N²m²)"), ("pq", "PQ (W²)"), ("pzr", "PZR (W)"))
+METRIC_ROWS = tuple((m.name, f"{m.label} ({m.unit})") for m in mt.METRICS.values())
 
 
 def run_column(path) -> dict:
     store = RunStore.open(path)
-    robot, p0, spec, fixed, options = load_config(store.config)
+    cfg = load_config(store.config, str(Path(path) / "config.json"))
     res = store.result
     if res is None:
         raise RunError(f"{path}: the run has not finished (no result.json); resume it with --resume")
-    units = {p.name: p.unit for p in robot.parameters}
-    return {"name": Path(path).name, "robot": robot.name, "metric": spec.metric, "fixed": sorted(fixed),
-            "steps": spec.steps, "tasks": len(spec.tasks), "status": res["status"], "iterations": res["iterations"],
-            "units": units, "initial": res["initial"], "final": res["final"]}
+    units = {p.name: p.unit for p in cfg.robot.parameters}
+    return {"name": Path(path).name, "robot": cfg.robot.name, "metric": cfg.spec.metric, "fixed": sorted(cfg.fixed),
+            "steps": cfg.spec.steps, "tasks": len(cfg.spec.tasks), "status": res["status"],
+            "iterations": res["iterations"], "units": units, "initial": res["initial"], "final": res["final"]}
 
 
-def baseline_column(steps: int = 508) -> dict:
-    """The Dog V2 baseline of Table II, evaluated now on the four tasks."""
-    from ..designs import get_robot
+def baseline_column(steps: int = tk.N) -> dict:
+    """The baseline robot of Table II (Dog V2), evaluated now on the tasks of Table I."""
     from ..sim.evaluate import evaluate
 
-    robot = get_robot("dog-v2")
+    robot = get_robot(BASELINE_ROBOT)
     p = robot.defaults()
     w = evaluate(robot, p, steps=steps)["weighted"]
     params = {n: float(v) for n, v in zip(robot.names, p)}
     summary = {"params": params, **w}
-    return {"name": "Dog V2", "robot": robot.name, "metric": None, "fixed": [], "steps": steps, "tasks": 4,
-            "status": "baseline",
-            "iterations": None, "units": {q.name: q.unit for q in robot.parameters}, "initial": summary, "final": summary}
+    return {"name": robot.description.split(",")[0], "robot": robot.name, "metric": None, "fixed": [], "steps": steps,
+            "tasks": len(tk.DEFAULT), "status": "baseline", "iterations": None,
+            "units": {q.name: q.unit for q in robot.parameters}, "initial": summary, "final": summary}
 
 
 def _fmt_param(v, unit):
     return f"{v * 1e3:.1f}" if unit == "m" else f"{v:.3f}"
+
+
+def _fmt_metric(key, v):
+    return f"{v:.2f}" if key == "pzr" else f"{v:.1f}"
 
 
 def rows(columns) -> list[list[str]]:
@@ -65,19 +71,33 @@ def rows(columns) -> list[list[str]]:
     out.append(["status", *[c["status"] for c in columns]])
     out.append(["horizon", *[f"{c['tasks']} tasks × {c['steps']}" for c in columns]])
     out.append(["own metric", *["" if c["metric"] is None else
-                                f"{c['metric'].upper()} {c['initial'][c['metric']]:.1f} → {c['final'][c['metric']]:.1f}"
-                                for c in columns]])
+                                f"{mt.METRICS[c['metric']].label} {_fmt_metric(c['metric'], c['initial'][c['metric']])} → "
+                                f"{_fmt_metric(c['metric'], c['final'][c['metric']])}" for c in columns]])
     for key, label in METRIC_ROWS:
-        out.append([label, *[f"{c['final'][key]:.1f}" if key != "pzr" else f"{c['final'][key]:.2f}" for c in columns]])
+        out.append([label, *[_fmt_metric(key, c["final"][key]) for c in columns]])
+    return out
+
+
+def csv_rows(columns) -> list[list]:
+    """The table for a spreadsheet: one row per (run, quantity), initial and optimized in columns of their own."""
+    out = [["run", "robot", "metric", "status", "iterations", "steps", "tasks", "quantity", "unit", "fixed",
+            "initial", "optimized"]]
+    for c in columns:
+        head = [c["name"], c["robot"], c["metric"] or "", c["status"], "" if c["iterations"] is None else c["iterations"],
+                c["steps"], c["tasks"]]
+        for n, v in c["final"]["params"].items():
+            out.append([*head, n, c["units"][n], n in c["fixed"], c["initial"]["params"][n], v])
+        for key in mt.METRICS:
+            out.append([*head, key, mt.METRICS[key].unit, "", c["initial"][key], c["final"][key]])
     return out
 
 
 def format_table(columns, fmt: str = "text") -> str:
-    table = rows(columns)
     if fmt == "csv":
         buf = io.StringIO()
-        csv.writer(buf).writerows(table)
+        csv.writer(buf).writerows(csv_rows(columns))
         return buf.getvalue()
+    table = rows(columns)
     widths = [max(len(r[i]) for r in table) for i in range(len(table[0]))]
     lines = ["  ".join(cell.rjust(w) if i else cell.ljust(w) for i, (cell, w) in enumerate(zip(r, widths))) for r in table]
     lines.insert(1, "-" * len(lines[0]))

@@ -1,7 +1,7 @@
 """The initial state x0(p) of eq. 8: f0(x0, p) = 0, and its sensitivity s0 = dx0/dp (eq. 9).
 
-f0 stacks every loop closure, each foot under its hip at the nominal body height (base
-at (0, 0, 0.48), level), HAA = 0 and zero velocity. It is square in the hinge angles.
+f0 stacks every loop closure, each foot under its hip at the robot's nominal body height
+(base at (0, 0, robot.nominal_height), level), HAA = 0 and zero velocity. It is square in the hinge angles.
 Newton's method solves it from the robot's analytic guess in the intended assembly mode;
 `jax.lax.custom_root` differentiates the root by the implicit function theorem, so
 `jax.jacfwd` / `jax.grad` through `initial_state` give exactly eq. 9 — the Newton
@@ -10,6 +10,7 @@ iterations themselves are never differentiated.
 
 from __future__ import annotations
 
+from functools import partial
 from typing import NamedTuple
 
 import jax
@@ -17,7 +18,6 @@ import jax.numpy as jnp
 import numpy as np
 
 from ..designs.base import Robot
-from ..designs.quadruped import NOMINAL_HEIGHT
 from ..errors import InfeasibleDesignError
 from ..model import dynamics as dyn
 from ..model import loops
@@ -27,22 +27,18 @@ NEWTON_ITERATIONS = 12
 CLOSURE_TOL = 1e-10
 
 
-def base_pose(height=NOMINAL_HEIGHT):
-    return jnp.array([0.0, 0.0, height, 1.0, 0.0, 0.0, 0.0])
-
-
-def full_q(qj, height=NOMINAL_HEIGHT):
-    return jnp.concatenate([base_pose(height), qj])
+def full_q(qj, height):
+    """q of the stance pose: base at (0, 0, height), level, hinges qj."""
+    return jnp.concatenate([jnp.array([0.0, 0.0, height, 1.0, 0.0, 0.0, 0.0]), qj])
 
 
 def stance_residual(robot: Robot, p, qj):
     """f0 restricted to positions (velocities are zero): loops, feet under hips, HAA = 0."""
     topo = robot.topology
     geom = robot.build(p)
-    q = full_q(qj)
+    q = full_q(qj, robot.nominal_height)
     feet = dyn.site_positions(topo, geom, q)[jnp.array(topo.feet)]
-    hips = joint_positions(geom)[jnp.array([topo.ancestors(topo.site_bodies[s])[-2] for s in topo.feet])]
-    hips_world = hips + q[:3]
+    hips_world = joint_positions(geom)[jnp.array(topo.hip_bodies)] + q[:3]
     target_z = topo.foot_radius  # the sphere foot rests on the ground
     haa = jnp.array([qj[i - 1] for i in range(1, topo.nb) if topo.axes[i] == ROLL_AXIS])
     return jnp.concatenate([
@@ -69,7 +65,7 @@ def stance_angles(robot: Robot, p, guess):
 
 def initial_state(robot: Robot, p, guess):
     """x0 = (q0, u0) as JAX arrays, differentiable w.r.t. p (guess: `robot.initial_guess(p)`)."""
-    q0 = full_q(stance_angles(robot, p, guess))
+    q0 = full_q(stance_angles(robot, p, guess), robot.nominal_height)
     return q0, jnp.zeros(robot.topology.nv)
 
 
@@ -87,7 +83,7 @@ def solve_initial_state(robot: Robot, p) -> StanceReport:
     p = np.asarray(p, dtype=float)
     robot.check_bounds(p)
     guess = robot.initial_guess(p)
-    q0, res, clos, J, points = _stance_jit(robot)(jnp.asarray(p), jnp.asarray(guess))
+    q0, res, clos, J, points = _stance_quantities(robot, jnp.asarray(p), jnp.asarray(guess))
     q0, res, clos, J = (np.asarray(a) for a in (q0, res, clos, J))
     loop_res = {lp.name: float(np.abs(clos[k]).max()) for k, lp in enumerate(topo.loops)}
     if not np.all(np.isfinite(res)) or np.abs(res).max() > 1e-9:
@@ -101,9 +97,8 @@ def solve_initial_state(robot: Robot, p) -> StanceReport:
         )
     rank = int(np.linalg.matrix_rank(J)) if J.size else 0
     dof = {}
-    for leg_foot in topo.feet:
-        leg = topo.site_names[leg_foot].split("_")[0]
-        hinges = [i for i in range(1, topo.nb) if topo.body_names[i].startswith(leg + "_")]
+    for leg in topo.legs:
+        hinges = topo.leg_bodies(leg)
         rows = [r for r in range(J.shape[0]) if np.any(J[r, [5 + i for i in hinges]] != 0)]
         r = int(np.linalg.matrix_rank(J[rows])) if rows else 0
         dof[leg] = len(hinges) - r
@@ -112,53 +107,30 @@ def solve_initial_state(robot: Robot, p) -> StanceReport:
 
 
 def _check_assembly_mode(robot: Robot, points):
-    """Newton must not silently switch linkage branches: compare branch signs with the guess.
+    """Newton must not silently switch linkage branches: compare the robot's branch signs
+    (its `assembly_modes` hook) at the guess and at the solution.
 
     `points`: (body positions, site positions) at the guess and at the solution.
     """
-    if robot.name != "dog-v3":
+    if robot.assembly_modes is None:
         return
-    from ..designs.dog_v3 import assembly_mode
-
     topo = robot.topology
-    modes = []
-    for body_p, sites in ((np.asarray(points[0]), np.asarray(points[1])), (np.asarray(points[2]), np.asarray(points[3]))):
-        m = {}
-        for leg in ("HL", "HR"):
-            b = lambda n: body_p[topo.body_names.index(f"{leg}_{n}")]  # noqa: E731
-            s = lambda n: sites[topo.site_names.index(f"{leg}_{n}")]  # noqa: E731
-            m[leg] = assembly_mode(
-                {"T": b("crank"), "C": b("upper_coupler"), "D": s("knee_lever"),
-                 "P": b("foot"), "E": b("lower_coupler"), "G": s("ankle_lever")}
-            )
-        modes.append(m)
-    ref, sol = modes
-    for leg in ("HL", "HR"):
-        for k, name in enumerate(("upper_five_bar", "lower_four_bar")):
-            if sol[leg][k] != ref[leg][k]:
-                raise InfeasibleDesignError(
-                    f"{leg}_{name} flipped assembly mode while solving the stance pose",
-                    loop=f"{leg}_{name}",
-                )
+    guess = robot.assembly_modes(topo, np.asarray(points[0]), np.asarray(points[1]))
+    solved = robot.assembly_modes(topo, np.asarray(points[2]), np.asarray(points[3]))
+    for name, sign in guess.items():
+        if solved[name] != sign:
+            raise InfeasibleDesignError(f"{name} flipped assembly mode while solving the stance pose", loop=name)
 
 
+@partial(jax.jit, static_argnums=0)
 def _stance_quantities(robot: Robot, p, guess):
     """Everything the host-side checks need, in one compiled call (eager ops cost ~0.4 s)."""
     topo = robot.topology
     geom = robot.build(p)
     q0, _ = initial_state(robot, p, guess)
     points = []
-    for q in (full_q(guess), q0):
+    for q in (full_q(guess, robot.nominal_height), q0):
         kin = dyn.kinematics(topo, geom, q)
         points += [kin.p, dyn.site_positions(topo, geom, q, kin)]
     return (q0, stance_residual(robot, p, q0[7:]), loops.closure(topo, geom, q0),
             loops.loop_jacobian(topo, geom, q0), tuple(points))
-
-
-_JIT_CACHE: dict = {}
-
-
-def _stance_jit(robot: Robot):
-    if robot.name not in _JIT_CACHE:
-        _JIT_CACHE[robot.name] = jax.jit(lambda p, g: _stance_quantities(robot, p, g))
-    return _JIT_CACHE[robot.name]

@@ -1,0 +1,177 @@
+"""The `legopt` command. Every command accepts --json for machine-readable output (strict JSON).
+
+The contract with the user: bad input of any kind (an option, a design file, a run folder, an
+output path, Ctrl-C) gets one line on stderr and exit code 2, checked before the work where it
+can be, and nothing half-made is left behind. Choices come from the registries (robots,
+metrics, tasks), and comma lists are parsed in one place.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from pathlib import Path
+
+from .. import __version__
+from ..errors import LegoptError
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):  # argparse prints usage + message; the contract is one line
+        self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
+def _names(text: str) -> tuple[str, ...]:
+    """A comma list, e.g. --fix "a2, xi": names stripped, empty entries dropped, no repeats."""
+    out = tuple(dict.fromkeys(x.strip() for x in text.split(",") if x.strip()))
+    if not out:
+        raise argparse.ArgumentTypeError(f"expected a comma-separated list of names, got {text!r}")
+    return out
+
+
+def _count(text: str) -> int:
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
+    if v < 1:
+        raise argparse.ArgumentTypeError(f"must be ≥ 1, got {v}")
+    return v
+
+
+def _positive(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+    if not math.isfinite(v) or v <= 0:
+        raise argparse.ArgumentTypeError(f"must be a finite number > 0, got {text}")
+    return v
+
+
+def build_parser() -> argparse.ArgumentParser:
+    from .. import metrics as mt
+    from ..designs import DEFAULT_ROBOT, ROBOTS
+    from ..optimize.objective import MODES
+    from ..sim import tasks as tk
+    from . import commands as c
+    from . import show
+
+    robots, metrics, tasks = ", ".join(ROBOTS), list(mt.METRICS), ", ".join(tk.TASKS)
+    parser = _Parser(prog="legopt", description=__doc__.split("\n\n")[0])
+    parser.add_argument("--version", action="version", version=f"legopt {__version__}")
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    def command(name, run, display, help, design=True):
+        p = sub.add_parser(name, help=help)
+        if design:
+            p.add_argument("--robot", default=DEFAULT_ROBOT, help=f"{robots} (default {DEFAULT_ROBOT})")
+            p.add_argument("--design", default=None, help='JSON design file {"robot": ..., "params": {...}} (SI units)')
+        p.add_argument("--json", action="store_true", help="machine-readable output (strict JSON)")
+        p.set_defaults(run=run, show=display)
+        return p
+
+    def steps(p, default=tk.N):
+        p.add_argument("--steps", type=_count, default=default,
+                       help=f"time steps of {tk.H * 1e3:g} ms per task (default {tk.N})")
+
+    def task_list(p):
+        p.add_argument("--tasks", type=_names, default=None, help=f"comma-separated tasks (default all: {tasks})")
+
+    command("info", c.info, show.info, "describe a design: masses, loops, closure at the stance pose, bounds, tasks")
+    p = command("export", c.export, show.export, "write the MJCF of a design (keyframe 'home' = solved stance)")
+    p.add_argument("--out", required=True, help="output .xml file")
+    p = command("simulate", c.simulate, show.simulate, "run one task under the whole-body controller")
+    p.add_argument("--task", default="nominal-trot", choices=list(tk.TASKS))
+    steps(p)
+    p.add_argument("--save", default=None, help="write the trajectory (npz: t, q, u, tau, lam, contact) and a PNG beside it")
+    p = command("evaluate", c.evaluate, show.evaluate, "metrics and tracking figures on the tasks of Table I")
+    steps(p)
+    task_list(p)
+    p = command("gradient", c.gradient, show.gradient, "the design objective and its exact gradient")
+    p.add_argument("--metric", default="smav", choices=metrics)
+    p.add_argument("--mode", default="reverse", choices=list(MODES))
+    steps(p)
+    task_list(p)
+    p.add_argument("--fix", type=_names, default=(), help="comma-separated parameters held fixed, e.g. a2,xi")
+    p.add_argument("--fd-step", type=_positive, default=None, help="finite-difference step (m or rad; default 1e-5)")
+
+    # optimize: options default to None, so that --resume can tell which ones were given
+    p = command("optimize", c.optimize, show.optimize,
+                "L-BFGS-B design optimization on the exact gradient, checkpointed every evaluation", design=False)
+    p.add_argument("--robot", default=None, help=f"{robots} (default {DEFAULT_ROBOT})")
+    p.add_argument("--metric", default=None, choices=metrics, help="default smav")
+    p.add_argument("--init", default=None, help="initial design: a JSON file or a preset name (e.g. V3-SMAV); "
+                                                "default: the robot's defaults")
+    p.add_argument("--fix", type=_names, default=None, help="comma-separated parameters held fixed, e.g. a2,xi")
+    steps(p, None)
+    task_list(p)
+    p.add_argument("--max-iter", type=_count, default=None, help="default 40")
+    p.add_argument("--mode", default=None, choices=list(MODES), help="gradient mode (default reverse)")
+    p.add_argument("--out", required=True, help="run folder (config, journal, iteration log, final design + MJCF)")
+    p.add_argument("--resume", action="store_true", help="continue the run in --out from its journal (its config rules)")
+
+    p = command("table", c.table, show.table, "Table II from run folders: initial → optimized parameters, metrics",
+                design=False)
+    p.add_argument("runs", nargs="+", help="run folders")
+    p.add_argument("--baseline", action="store_true", help="add the Dog V2 baseline column (evaluated now)")
+    steps(p)
+    p.add_argument("--csv", action="store_true", help="CSV output (one row per run and quantity)")
+    p = command("draw", c.draw, show.draw, "drawings of the initial and optimized legs of runs (the paper's Fig. 5), PNG",
+                design=False)
+    p.add_argument("runs", nargs="+", help="finished run folders")
+    p.add_argument("--out", required=True, help="output PNG")
+    p.add_argument("--leg", default="HL", help="leg to draw (default HL, a hind leg)")
+    p = command("validate", c.validate, show.validate, "run a design in MuJoCo under the same planner + WBC "
+                                                       "(sim-to-sim check); or --stride-plot: the paper's Fig. 6")
+    p.add_argument("--task", default="nominal-trot", choices=[*tk.TASKS, "all"])
+    g = p.add_mutually_exclusive_group()
+    g.add_argument("--steps", type=_count, default=None, help=f"control steps of {tk.H * 1e3:g} ms (default {tk.N})")
+    g.add_argument("--duration", type=_positive, default=None, help="simulated seconds, instead of --steps")
+    p.add_argument("--dt", type=_positive, default=0.002, help="MuJoCo time step, s (default 0.002, implicitfast)")
+    p.add_argument("--save", default=None, help="per-step traces (npz); with --task all one file per task")
+    p.add_argument("--stride-plot", nargs="+", default=None, metavar="DESIGN_FILE",
+                   help="design files (a run's design.json too): metric integrands over one NOMINAL TROT stride")
+    p.add_argument("--out", default=None, help="PNG of the stride plot (a CSV is written beside it)")
+    return parser
+
+
+def main(argv=None) -> int:
+    from ..files import strict
+    from .paths import Outputs
+
+    parser = build_parser()
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as e:  # --help, --version, or a one-line usage error (_Parser.error)
+        return int(e.code or 0)
+    if args.json and getattr(args, "csv", False):
+        print(f"legopt {args.command}: error: give --json or --csv, not both", file=sys.stderr)
+        return 2
+    outputs = Outputs()
+    try:
+        result = args.run(args, outputs)
+    except LegoptError as e:
+        outputs.discard()
+        print(f"legopt {args.command}: error: {e}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        outputs.discard()
+        kept = args.command == "optimize" and (Path(args.out) / "config.json").exists()
+        hint = f" ({args.out} keeps every evaluation so far: continue with --resume)" if kept else ""
+        print(f"legopt {args.command}: interrupted{hint}", file=sys.stderr)
+        return 2
+    except BaseException:
+        outputs.discard()
+        raise
+    for w in result.get("warnings", ()):
+        print(f"legopt {args.command}: warning: {w}", file=sys.stderr)
+    if args.json:
+        print(json.dumps(strict(result), indent=2, allow_nan=False))
+    elif getattr(args, "csv", False):
+        args.show(result, "csv")
+    else:
+        args.show(result)
+    return 0

@@ -1,0 +1,307 @@
+"""The commands: each takes the parsed arguments and the command's `Outputs` and returns a
+JSON-ready dict (printed as text by show.py, or as JSON with --json). Output paths are checked
+before any work; anything a user can get wrong raises a LegoptError (one line, exit code 2)."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import numpy as np
+
+from ..designs import DEFAULT_ROBOT, get_robot, load_design, read_design_file
+from ..errors import ConfigError, DesignError
+from ..sim import tasks as tk
+from .paths import Outputs
+
+
+def _design(args):
+    return load_design(get_robot(args.robot), args.design)
+
+
+def _horizon_warnings(names, steps, gait=None) -> list[str]:
+    from ..control.planner import GaitConfig
+
+    why = tk.horizon_problem(names, steps, gait or GaitConfig())
+    return [why] if why else []
+
+
+def _task_rows() -> list[dict]:
+    return [{"name": t.name, "height_m": t.height, "speed_m_s": t.speed, "gait": t.gait, "weight": t.weight}
+            for t in tk.TABLE_I]
+
+
+def info(args, outputs: Outputs) -> dict:
+    from ..model import loops
+    from ..model.tree import total_mass
+    from ..sim.initial_state import solve_initial_state
+
+    design = _design(args)
+    robot, topo = design.robot, design.robot.topology
+    geom = robot.build(design.p)
+    rep = solve_initial_state(robot, design.p)
+    lo, hi = robot.bounds()
+    kappa = np.asarray(loops.condition_numbers(topo, geom, rep.q0))
+    return {
+        "robot": robot.name,
+        "description": robot.description,
+        "nq": topo.nq,
+        "nv": topo.nv,
+        "actuators": topo.nu_act,
+        "actuated_joints": [topo.joint_names[d - 6] for d in topo.actuated_dofs],
+        "torque_limits_Nm": dict(zip((topo.joint_names[d - 6] for d in topo.actuated_dofs), topo.torque_limits)),
+        "total_mass_kg": float(total_mass(geom)),
+        "body_masses_kg": {n: float(m) for n, m in zip(topo.body_names, np.asarray(geom.mass))},
+        "nominal_height_m": robot.nominal_height,
+        "foot_radius_m": topo.foot_radius,
+        "loops": [lp.name for lp in topo.loops],
+        "closure_residual_m": max(rep.loop_residuals.values(), default=0.0),
+        "loop_residuals_m": rep.loop_residuals,
+        "loop_condition_numbers": {lp.name: float(k) for lp, k in zip(topo.loops, kappa)},
+        "dof_per_leg": rep.dof_per_leg,
+        "params": design.params,
+        "bounds": {par.name: [float(a), float(b), par.unit] for par, a, b in zip(robot.parameters, lo, hi)},
+        "presets": list(robot.presets),
+        "tasks": _task_rows(),
+        "step_s": tk.H,
+        "steps_per_task": tk.N,
+        "home_qpos": [float(x) for x in rep.q0],
+    }
+
+
+def export(args, outputs: Outputs) -> dict:
+    from ..export import export_design
+    from ..files import write_text
+
+    out = outputs.file(args.out, "--out")
+    design = _design(args)
+    xml = export_design(design.robot, design.p)
+    write_text(out, xml)
+    return {"robot": design.robot.name, "out": str(out), "bytes": len(xml), "params": design.params}
+
+
+def simulate(args, outputs: Outputs) -> dict:
+    import jax
+
+    from ..files import atomic
+    from ..sim.evaluate import evaluate
+
+    save = outputs.file(args.save, "--save") if args.save else None
+    design = _design(args)
+    task = tk.task(args.task).name
+    warnings = _horizon_warnings((task,), args.steps)
+    res = evaluate(design.robot, design.p, steps=args.steps, tasks=(task,))
+    traj = jax.tree_util.tree_map(lambda a: np.asarray(a[0]), res.pop("trajectories"))
+    out = {"robot": design.robot.name, "task": task, "steps": args.steps, "params": design.params,
+           **res["tasks"][task], "warnings": warnings}
+    if save:
+        from ..report.plots import plot_trajectory
+
+        with atomic(save) as tmp, open(tmp, "wb") as f:  # a file object: numpy appends no second ".npz"
+            np.savez(f, t=traj.t, q=traj.q, u=traj.u, tau=traj.tau, lam=traj.lam, contact=traj.contact)
+        topo = design.robot.topology
+        png = save.with_suffix(".png")
+        with atomic(png) as tmp:
+            plot_trajectory(traj, [topo.joint_names[d - 6] for d in topo.actuated_dofs],
+                            f"{design.robot.name} — {task}", tmp)
+        out["saved"] = {"npz": str(save), "png": str(png)}
+    return out
+
+
+def evaluate(args, outputs: Outputs) -> dict:
+    from ..sim.evaluate import evaluate as run
+
+    design = _design(args)
+    names = tuple(t.name for t in tk.tasks(args.tasks or tk.DEFAULT))
+    warnings = _horizon_warnings(names, args.steps)
+    res = run(design.robot, design.p, steps=args.steps, tasks=names)
+    res.pop("trajectories")
+    return {**res, "warnings": warnings}
+
+
+# Two FD steps whose gradients differ by more than this (relative) mean the loss is too stiff for FD there.
+FD_AGREEMENT = 1e-2
+
+
+def gradient(args, outputs: Outputs) -> dict:
+    from ..optimize.objective import FD_STEP, ObjectiveSpec, make_objective
+
+    design = _design(args)
+    spec = ObjectiveSpec(metric=args.metric, steps=args.steps, tasks=tuple(args.tasks or tk.DEFAULT))
+    obj = make_objective(design.robot, spec, design.p, args.fix)
+    x = design.p[[design.robot.names.index(n) for n in obj.free]]
+    warnings = _horizon_warnings(spec.tasks, spec.steps, spec.gait)
+    out = {"robot": design.robot.name, "metric": args.metric, "mode": args.mode, "steps": args.steps,
+           "tasks": list(spec.tasks), "fixed": sorted(args.fix)}
+    t0 = time.perf_counter()
+    if args.mode == "fd":
+        step = args.fd_step or FD_STEP
+        value, aux, grad, schemes = obj.fd_gradient(x, step)
+        out["wall_time_s"] = time.perf_counter() - t0
+        _, _, grad2, _ = obj.fd_gradient(x, 2 * step)
+        scale = np.maximum(np.abs(grad), np.abs(grad2))
+        off = np.abs(grad - grad2) > FD_AGREEMENT * np.maximum(scale, 1e-12 * max(abs(value), 1.0))
+        out["fd"] = {"step": step, "schemes": schemes, "gradient_at_2step": dict(zip(obj.free, map(float, grad2))),
+                     "disagree": [n for n, o in zip(obj.free, off) if o]}
+        if off.any():
+            worst = float(np.max(np.abs(grad - grad2)[off] / scale[off]))
+            warnings.append(f"finite differences with steps {step:g} and {2 * step:g} disagree on "
+                            f"{', '.join(out['fd']['disagree'])} (by up to {worst:.0%}): the loss is too stiff there "
+                            f"for FD (passive-joint κ up to {aux['cond_max']:.0f}); trust --mode reverse, or try a "
+                            f"smaller --fd-step")
+    else:
+        value, aux, grad = obj.value_and_grad(x, args.mode)
+        out["wall_time_s"] = time.perf_counter() - t0
+        t0 = time.perf_counter()  # a second call shows the cost without compilation
+        obj.value_and_grad(x, args.mode)
+        out["wall_time_compiled_s"] = time.perf_counter() - t0
+    return {**out, "value": value, "parts": aux, "gradient": dict(zip(obj.free, map(float, grad))),
+            "warnings": warnings}
+
+
+def _initial_design(robot, init):
+    """--init FILE (a design JSON) or --init PRESET (a named initial design of the robot)."""
+    if init is None:
+        return robot.defaults(), None
+    if Path(init).is_file():
+        return load_design(robot, init).p, Path(init).stem
+    if init in robot.presets:
+        return robot.vector(robot.presets[init]), init
+    raise DesignError(f"--init {init}: no such design file, and not a preset of {robot.name} "
+                      f"(presets: {', '.join(robot.presets) or 'none'})")
+
+
+def _resume_conflicts(args, cfg) -> list[str]:
+    """Command-line options that differ from the stored run's configuration (given ones only)."""
+    stored = {"--robot": cfg.robot.name, "--metric": cfg.spec.metric, "--steps": cfg.spec.steps,
+              "--tasks": tuple(cfg.spec.tasks), "--fix": tuple(sorted(cfg.fixed)),
+              "--max-iter": cfg.options.max_iter, "--mode": cfg.options.mode}
+    given = {"--robot": args.robot, "--metric": args.metric, "--steps": args.steps, "--tasks": args.tasks,
+             "--fix": None if args.fix is None else tuple(sorted(args.fix)), "--max-iter": args.max_iter,
+             "--mode": args.mode}
+    out = [f"{k} {_show(v)} (the run has {_show(stored[k])})" for k, v in given.items()
+           if v is not None and v != stored[k]]
+    if args.init is not None:
+        p0, _ = _initial_design(cfg.robot, args.init)
+        if not np.array_equal(p0, cfg.p0):
+            out.append(f"--init {args.init} (the run started from {cfg.init_name or 'other values'})")
+    return out
+
+
+def _show(v) -> str:
+    return ",".join(v) if isinstance(v, tuple) else str(v)
+
+
+def optimize(args, outputs: Outputs) -> dict:
+    import sys
+
+    from ..optimize import run
+    from ..optimize.config import Options, RunConfig, load_config
+    from ..optimize.objective import ObjectiveSpec
+    from ..optimize.store import RunError, RunStore
+
+    progress = lambda msg: print(msg, file=sys.stderr, flush=True)  # noqa: E731  (stdout stays clean for --json)
+    if args.resume:
+        store = RunStore.open(args.out)
+        cfg = load_config(store.config, str(Path(args.out) / "config.json"))
+        conflicts = _resume_conflicts(args, cfg)
+        if conflicts:
+            raise RunError(f"--resume continues {args.out} with its own configuration, but "
+                           f"{'; '.join(conflicts)}: drop them, or start a new run with another --out")
+        return run.optimize(store, progress)
+    outputs.folder(args.out, "--out")
+    robot = get_robot(args.robot or DEFAULT_ROBOT)
+    p0, init_name = _initial_design(robot, args.init)
+    spec = ObjectiveSpec(metric=args.metric or "smav", steps=args.steps or tk.N, tasks=tuple(args.tasks or tk.DEFAULT))
+    options = Options(max_iter=args.max_iter or Options.max_iter, mode=args.mode or Options.mode)
+    cfg = RunConfig(robot, p0, spec, tuple(args.fix or ()), options, init_name)
+    progress(f"optimizing {robot.name} ({init_name or 'defaults'}) for {spec.metric.upper()}, "
+             f"{len(spec.tasks)} tasks × {spec.steps} steps, fixed: {', '.join(cfg.fixed) or 'none'} → {args.out}")
+    return run.start(args.out, cfg, progress)
+
+
+def table(args, outputs: Outputs) -> dict:
+    from ..report.table import baseline_column, run_column
+
+    cols = [run_column(r) for r in args.runs]
+    if args.baseline:
+        cols.insert(0, baseline_column(args.steps))
+    return {"columns": cols}
+
+
+def draw(args, outputs: Outputs) -> dict:
+    from ..files import atomic
+    from ..optimize.config import load_config
+    from ..optimize.store import RunError, RunStore
+    from ..report.drawing import draw_legs
+
+    out = outputs.file(args.out, "--out")
+    panels = []
+    for r in args.runs:
+        store = RunStore.open(r)
+        cfg = load_config(store.config, str(Path(r) / "config.json"))
+        res = store.result
+        if res is None:
+            raise RunError(f"{r}: the run has not finished (no result.json); resume it first")
+        p1 = np.array([res["final"]["params"][n] for n in cfg.robot.names])
+        panels.append((Path(r).name, cfg.robot, cfg.p0, p1))
+    with atomic(out) as tmp:
+        draw_legs(panels, tmp, args.leg)
+    return {"out": str(out), "runs": list(args.runs)}
+
+
+def _design_file_label(path: str) -> str:
+    """A stride-plot label: the run folder's name for a run's design.json, else the file's stem."""
+    f = Path(path)
+    return f.parent.name if f.name == "design.json" else f.stem
+
+
+def validate(args, outputs: Outputs) -> dict:
+    from ..validate.loop import Settings, horizon, save_npz
+    from ..validate.loop import validate as run
+
+    steps = horizon(args.steps, args.duration)
+    settings = Settings(dt=args.dt)
+    if args.stride_plot:
+        return _stride_plot(args, outputs, steps, settings)
+    if args.out:
+        raise ConfigError("--out is the stride plot's PNG: it needs --stride-plot (for traces, use --save)")
+    save = outputs.file(args.save, "--save") if args.save else None
+    design = _design(args)
+    names = tuple(tk.TASKS) if args.task == "all" else (tk.task(args.task).name,)
+    out = {"robot": design.robot.name, "params": design.params, "steps": steps, "tasks": {},
+           "warnings": _horizon_warnings(names, steps)}
+    for task in names:
+        r = run(design.robot, design.p, task, steps=steps, settings=settings)
+        out["tasks"][task] = r.to_dict()
+        if save:
+            save_npz(r, save if len(names) == 1 else save.with_name(f"{save.stem}_{task}{save.suffix or '.npz'}"))
+    return out
+
+
+def _stride_plot(args, outputs: Outputs, steps, settings) -> dict:
+    from ..report.stride import stride_integrands, stride_plot
+    from ..validate.loop import validate as run
+    from ..validate.model import ValidationError
+
+    if not args.out:
+        raise ConfigError("--stride-plot needs --out FIG.png")
+    png = outputs.file(args.out, "--out")
+    designs = []
+    for f in args.stride_plot:
+        robot = get_robot(read_design_file(f).get("robot", args.robot))
+        designs.append((_design_file_label(f), load_design(robot, f)))
+    results = {label: run(d.robot, d.p, "nominal-trot", steps=steps, settings=settings) for label, d in designs}
+    plotted, skipped = {}, {}
+    for k, r in results.items():  # a design that fell before a whole stride is reported, not plotted
+        try:
+            stride_integrands(r)
+            plotted[k] = r
+        except ValidationError as e:
+            skipped[k] = str(e)
+    if not plotted:
+        raise ValidationError("no design completed a whole NOMINAL TROT stride: " + "; ".join(skipped.values()))
+    png, csv_path = stride_plot(plotted, png)
+    return {"out": str(png), "csv": str(csv_path), "skipped": skipped,
+            "designs": {k: {"fell": r.fell, "fall_time": r.fall_time, "cause": r.cause, "metrics": r.metrics}
+                        for k, r in results.items()}}

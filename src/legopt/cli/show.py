@@ -1,0 +1,122 @@
+"""The commands' results as text for a person (the same dicts are printed as JSON with --json)."""
+
+from __future__ import annotations
+
+
+def _num(v, fmt: str, missing: str = "-") -> str:
+    return missing if v is None else format(v, fmt)
+
+
+def info(d: dict):
+    print(f"{d['robot']}: {d['description']}")
+    print(f"  nq = {d['nq']}, nv = {d['nv']}, actuators = {d['actuators']} ({', '.join(d['actuated_joints'])})")
+    limits = sorted(set(d["torque_limits_Nm"].values()))
+    print(f"  torque limits {', '.join(f'{t:g}' for t in limits)} N m; total mass {d['total_mass_kg']:.6f} kg; "
+          f"stance height {d['nominal_height_m']:g} m; foot radius {d['foot_radius_m']:g} m")
+    if d["loops"]:
+        print(f"  closed chains: {len(d['loops'])}; closure residual at the stance pose {d['closure_residual_m']:.2e} m")
+        for name in d["loops"]:
+            print(f"    {name:24s} residual {d['loop_residuals_m'][name]:.2e} m, "
+                  f"cond(J_CKC) {d['loop_condition_numbers'][name]:.2f}")
+    print("  degrees of freedom per leg: " + ", ".join(f"{leg} {n}" for leg, n in d["dof_per_leg"].items()))
+    print("  parameters (value [lower, upper]):")
+    for name, v in d["params"].items():
+        lo, hi, unit = d["bounds"][name]
+        print(f"    {name:4s} = {v:8.4f} {unit:3s}  [{lo:g}, {hi:g}]")
+    if d["presets"]:
+        print(f"  presets: {', '.join(d['presets'])}")
+    print(f"  tasks ({d['steps_per_task']} steps of {d['step_s'] * 1e3:g} ms):")
+    for t in d["tasks"]:
+        print(f"    {t['name']:14s} {t['gait']:5s} height {t['height_m']:.2f} m, speed {t['speed_m_s']:.2f} m/s, "
+              f"weight {t['weight']:.2f}")
+
+
+def export(d: dict):
+    print(f"wrote {d['out']} ({d['bytes']} bytes)")
+
+
+_HEADER = "  task              SMAV[N²m²]  PQ[W²]  PZR[W] τmax   dz[mm] rp[°]  dv[m/s] drift[mm] loop[m]"
+
+
+def _tracking_row(name, d):
+    m, tr = d["metrics"], d["tracking"]
+    speed = _num(tr.get("stride_speed_error_max_m_s"), ".3f", "   - ")
+    print(f"  {name:14s} {m['smav']:9.1f} {m['pq']:9.1f} {m['pzr']:7.2f} {m['peak_torque_Nm']:6.1f} "
+          f"{tr['height_error_max_m'] * 1e3:7.2f} {tr['roll_pitch_max_deg']:6.2f} {speed:>6s} "
+          f"{tr['stance_drift_max_m'] * 1e3:6.2f} {tr['loop_residual_max_m']:8.1e} {'ok' if tr['finite'] else 'NaN'}")
+    if tr.get("qp_failure"):
+        f = tr["qp_failure"]
+        print(f"    ! QP did not converge at step {f['step']} (t = {f['t']:.3f} s): primal residual "
+              f"{f['primal_residual']:.1e}, dual residual {f['dual_residual']:.1e}; figures after it are not physical")
+
+
+def simulate(d: dict):
+    print(f"{d['robot']} — {d['task']}, {d['steps']} steps")
+    print(_HEADER)
+    _tracking_row(d["task"], d)
+    if "saved" in d:
+        print(f"  saved {d['saved']['npz']} and {d['saved']['png']}")
+
+
+def evaluate(d: dict):
+    print(f"{d['robot']}: {d['steps']} steps per task")
+    print(_HEADER)
+    for name, t in d["tasks"].items():
+        _tracking_row(name, t)
+    w = d["weighted"]
+    print(f"  weighted: SMAV {w['smav']:.1f} N²m², PQ {w['pq']:.1f} W², PZR {w['pzr']:.2f} W")
+
+
+def gradient(d: dict):
+    print(f"{d['robot']}: L_{d['metric']} = {d['value']:.6g} ({len(d['tasks'])} tasks × {d['steps']} steps, "
+          f"mode {d['mode']})")
+    for name, g in d["gradient"].items():
+        extra = ""
+        if "fd" in d:
+            scheme = d["fd"]["schemes"][name]
+            extra = f"   (step {d['fd']['step']:g}, {scheme}; at 2×step {d['fd']['gradient_at_2step'][name]: .6e})"
+        print(f"  dL/d{name:4s} = {g: .6e}{extra}")
+    extra = f", {d['wall_time_compiled_s']:.2f} s compiled" if "wall_time_compiled_s" in d else ""
+    print(f"  wall time {d['wall_time_s']:.2f} s{extra}")
+
+
+def optimize(d: dict):
+    print(f"{d['robot']} {d['metric'].upper()}: {d['status']} ({d['message']}) after {d['iterations']} iterations, "
+          f"{d['evaluations']} evaluations ({d['rejected']} rejected), {d['elapsed_s']:.0f} s")
+    for name in d["final"]["params"]:
+        a, b = d["initial"]["params"][name], d["final"]["params"][name]
+        print(f"  {name:4s} {a: .5f} → {b: .5f}" + ("" if name in d["free"] else "  (fixed)"))
+    for k in ("L", "smav", "pq", "pzr", "cond_max"):
+        print(f"  {k:8s} {d['initial'][k]: .6g} → {d['final'][k]: .6g}")
+
+
+def table(d: dict, fmt: str = "text"):
+    from ..report.table import format_table
+
+    print(format_table(d["columns"], fmt), end="")
+
+
+def draw(d: dict):
+    print(f"wrote {d['out']} ({len(d['runs'])} runs)")
+
+
+def validate(d: dict):
+    if "csv" in d:
+        print(f"wrote {d['out']} and {d['csv']}")
+        for k, r in d["designs"].items():
+            m = r["metrics"]
+            fell = f"  FELL at {r['fall_time']:.2f} s: {r['cause']}" if r["fell"] else ""
+            fell += "  (not plotted: no whole stride)" if k in d["skipped"] else ""
+            print(f"  {k:24s} SMAV {_num(m['smav'], '8.1f')}  PQ {_num(m['pq'], '8.1f')}  "
+                  f"PZR {_num(m['pzr'], '6.2f')}{fell}")
+        return
+    print(f"{d['robot']} in MuJoCo, {d['steps']} steps")
+    print(f"  {'task':16s} {'SMAV':>8s} {'PQ':>8s} {'PZR':>6s} {'dz[mm]':>7s} {'dv[m/s]':>7s} {'rp[°]':>6s} {'loop[mm]':>8s}")
+    for task, r in d["tasks"].items():
+        m, tk = r["metrics"], r["tracking"]
+        dz, loop = tk.get("height_error_max_m"), tk.get("loop_residual_max_m")
+        print(f"  {task:16s} {_num(m['smav'], '8.1f'):>8s} {_num(m['pq'], '8.1f'):>8s} {_num(m['pzr'], '6.2f'):>6s} "
+              f"{_num(None if dz is None else dz * 1e3, '7.2f'):>7s} "
+              f"{_num(tk.get('stride_speed_error_max_m_s'), '.3f'):>7s} {_num(tk.get('roll_pitch_max_deg'), '6.2f'):>6s} "
+              f"{_num(None if loop is None else loop * 1e3, '8.3f'):>8s}  "
+              f"{'FELL at %.2f s: %s' % (r['fall_time'], r['cause']) if r['fell'] else 'ok'}")

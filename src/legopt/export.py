@@ -1,0 +1,22 @@
+"""A design's MJCF: its tree (`model.mjcf.to_mjcf`), the solved stance pose as keyframe `home`,
+and the redundant links of its exact parallelograms (the robot's `guides` hook).
+
+A job above the simulator (it runs the stance solve), used by `legopt export`, by every
+optimization run (its design.xml) and by the MuJoCo validation.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .designs.base import Robot
+from .model.mjcf import to_mjcf
+from .sim.initial_state import solve_initial_state
+
+
+def export_design(robot: Robot, p) -> str:
+    """MJCF of design p with keyframe `home` at its solved standing state (and its guides, if any)."""
+    p = np.asarray(p, dtype=float)
+    report = solve_initial_state(robot, p)
+    guides = robot.guides(p) if robot.guides is not None else ()
+    return to_mjcf(robot.topology, robot.build(p), home_qpos=report.q0, guides=guides)

@@ -1,0 +1,138 @@
+"""A run's configuration: everything an optimization needs, as the JSON of its config.json.
+
+`run_config` writes it, `load_config` reads it back with every key checked (and migrates the
+keys of folders written by earlier versions, refusing where they meant something else).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .. import __version__
+from ..control.planner import GaitConfig
+from ..control.wbc import WBCConfig
+from ..designs import get_robot
+from ..designs.base import Robot
+from ..errors import ConfigError, LegoptError
+from ..sim.tasks import H
+from .objective import MODES, ObjectiveSpec
+from .store import RunError
+
+
+@dataclass(frozen=True)
+class Options:
+    max_iter: int = 40
+    ftol: float = 1e-6  # relative reduction of L per iteration
+    gtol: float = 1e-5  # projected gradient of L/|L0| per whole parameter range
+    maxcor: int = 10  # L-BFGS memory pairs
+    maxls: int = 20  # evaluations per line search
+    max_restarts: int = 3  # restarts from a better point a line search discarded (lbfgs.py)
+    # where the line search goes after a refused trial point, as a fraction of its step (journal.py);
+    # None: the value f(z0) + 1 and a zero gradient, as in run folders written before this option
+    refused_step: float | None = 0.2
+    mode: str = "reverse"  # gradient mode (the adjoint: one backward sweep for any n_p)
+
+    def __post_init__(self):
+        if self.mode not in MODES:
+            raise ConfigError(f"unknown gradient mode {self.mode!r}; valid: {', '.join(MODES)}")
+        for name in ("max_iter", "maxcor", "maxls", "max_restarts"):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, int) or v < (0 if name == "max_restarts" else 1):
+                raise ConfigError(f"{name} must be a whole number ≥ {0 if name == 'max_restarts' else 1}, got {v!r}")
+        for name in ("ftol", "gtol"):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0:
+                raise ConfigError(f"{name} must be a finite number ≥ 0, got {v!r}")
+        if self.refused_step is not None and not 0.0 < self.refused_step < 0.5:
+            # θ ≥ 0.5 would give a refused point a value ≤ f_k, which the Armijo test could accept
+            raise ConfigError(f"refused_step must lie in (0, 0.5), got {self.refused_step}")
+
+
+@dataclass(frozen=True)
+class RunConfig:
+    robot: Robot
+    p0: np.ndarray  # initial design, full parameter vector
+    spec: ObjectiveSpec
+    fixed: tuple[str, ...] = ()
+    options: Options = Options()
+    init_name: str | None = None  # the preset or design file it started from
+
+
+def run_config(run: RunConfig) -> dict:
+    """The JSON of a run's config.json."""
+    spec_d = dataclasses.asdict(run.spec)
+    return {
+        "legopt_version": __version__,
+        "robot": run.robot.name,
+        "init": {"name": run.init_name, "params": {n: float(v) for n, v in zip(run.robot.names, run.p0)}},
+        "fixed": sorted(run.fixed),
+        "spec": {k: (list(v) if isinstance(v, tuple) else v) for k, v in spec_d.items()},
+        "options": dataclasses.asdict(run.options),
+    }
+
+
+def _from_dict(cls, d, where: str):
+    if not isinstance(d, dict):
+        raise RunError(f"{where}: expected an object, got {type(d).__name__}")
+    names = {f.name for f in dataclasses.fields(cls)}
+    unknown = sorted(set(d) - names)
+    if unknown:
+        raise RunError(f"{where}: unknown key(s) {', '.join(unknown)}; valid: {', '.join(sorted(names))}")
+    try:
+        return cls(**{k: tuple(v) if isinstance(v, list) else v for k, v in d.items()})
+    except (LegoptError, TypeError) as e:
+        raise RunError(f"{where}: {e}") from None
+
+
+def _legacy_wbc(wbc: dict, robot: Robot, where: str) -> dict:
+    """Keys of spec.wbc that earlier versions wrote and that are now derived: accepted only where
+    they equal what is derived now (the Baumgarte gains from h, the torque bound from the robot)."""
+    wbc = dict(wbc)
+    derived = {"loop_alpha": 0.5 / H, "loop_beta": 1.0 / H}
+    for key, value in derived.items():
+        if key in wbc:
+            v = wbc.pop(key)
+            if not isinstance(v, (int, float)) or abs(v - value) > 1e-12 * value:
+                raise RunError(f"{where}: spec.wbc.{key} = {v!r} differs from the gain derived from h = {H} s "
+                               f"({value:.12g}); this version ties the loop gains to the step")
+    if "tau_max" in wbc:
+        v = wbc.pop("tau_max")
+        if any(v != t for t in robot.topology.torque_limits):
+            raise RunError(f"{where}: spec.wbc.tau_max = {v!r} differs from {robot.name}'s torque limits "
+                           f"{sorted(set(robot.topology.torque_limits))} N m (now the robot's data)")
+    return wbc
+
+
+def load_config(cfg: dict, where: str = "config.json") -> RunConfig:
+    """The RunConfig of a config.json's content, every key checked."""
+    if not isinstance(cfg, dict):
+        raise RunError(f"{where}: expected a JSON object")
+    known = {"format", "legopt_version", "robot", "init", "fixed", "spec", "options"}
+    unknown = sorted(set(cfg) - known)
+    if unknown:
+        raise RunError(f"{where}: unknown key(s) {', '.join(unknown)}; valid: {', '.join(sorted(known))}")
+    missing = [k for k in ("robot", "init", "spec") if k not in cfg]
+    if missing:
+        raise RunError(f"{where}: missing key(s) {', '.join(missing)}")
+    try:
+        robot = get_robot(cfg["robot"])
+        init = cfg["init"] if isinstance(cfg["init"], dict) else {}
+        p0 = robot.vector(init.get("params", {}))
+    except LegoptError as e:
+        raise RunError(f"{where}: {e}") from None
+    spec_d = dict(cfg["spec"]) if isinstance(cfg["spec"], dict) else {}
+    wbc = _from_dict(WBCConfig, _legacy_wbc(spec_d.pop("wbc", {}), robot, where), f"{where}: spec.wbc")
+    gait = _from_dict(GaitConfig, spec_d.pop("gait", {}), f"{where}: spec.gait")
+    spec = _from_dict(ObjectiveSpec, {**spec_d, "wbc": wbc, "gait": gait}, f"{where}: spec")
+    options_d = dict(cfg.get("options", {}))
+    options_d.setdefault("refused_step", None)  # folders written before the option existed
+    options = _from_dict(Options, options_d, f"{where}: options")
+    fixed = tuple(cfg.get("fixed", ()))
+    unknown_fixed = sorted(set(fixed) - set(robot.names))
+    if unknown_fixed:
+        raise RunError(f"{where}: fixed: unknown parameter(s) {', '.join(unknown_fixed)}; valid: {', '.join(robot.names)}")
+    return RunConfig(robot, p0, spec, fixed, options, init.get("name"))

@@ -1,0 +1,132 @@
+"""The journaled objective that SciPy's L-BFGS-B calls: f(z) → (f, ∇f) in scaled variables,
+memoised, appended to the run's journal before the optimizer sees it, replayed on resume, and
+rejecting the trial points the model refuses.
+
+Scaled variables: z_i = (x_i − lower_i) / (upper_i − lower_i) ∈ [0, 1] and f = L / |L(x0)|, so
+that metres, radians and the metric's units do not skew the quasi-Newton model.
+
+Trial points the model refuses are *rejected*, never a crash and never a silent NaN: a
+linkage that cannot close (or flips its assembly mode) at the stance pose, a rollout whose
+QP stopped converging, or a non-finite L or ∇L. Such a point z = z_k + Δ gets the value and
+gradient of the quadratic along Δ that has the iterate's value and slope a = ∇f_kᵀΔ and its
+minimum at θ = refused_step of the way:
+
+    f(z) = f_k + a (1 − 1/(2θ)),      ∇f(z) = ∇f_k − a/(θ‖Δ‖²) Δ,
+
+so it fails the Armijo test and the Moré–Thuente line search, whose cubic then is this
+quadratic, backtracks to θ·Δ. (The earlier value f(z0) + 1 with a zero gradient made it
+backtrack to ~3e-4 of a refused step, and V3-PZR crawled along a failure boundary for 40
+iterations: docs/results.md.)
+
+L-BFGS-B is deterministic, so on resume the optimizer retraces the journal: each trial point
+must match the recorded one bit for bit, and is answered from the journal.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+
+from ..control.qp import converged
+from ..errors import InfeasibleDesignError
+from .store import RunError, RunStore
+
+
+def _finite(v):
+    """A number for strict JSON: non-finite values become null."""
+    return float(v) if v is not None and math.isfinite(v) else None
+
+
+def _rejection(aux: dict, value: float, grad) -> str | None:
+    if not (np.isfinite(value) and np.all(np.isfinite(grad))):
+        return "non-finite objective or gradient"
+    if not converged(aux["qp_primal_max"], aux["qp_dual_max"]):
+        return (f"the QP stopped converging in the rollout (primal residual {aux['qp_primal_max']:.2e}, "
+                f"dual {aux['qp_dual_max']:.2e})")
+    return None
+
+
+class Journal:
+    """SciPy's fun(z) → (f, ∇f): memoised, journaled, replayed on resume, rejecting bad points."""
+
+    def __init__(self, obj, mode, store: RunStore, progress, refused_step=None):
+        self.obj, self.mode, self.store, self.progress = obj, mode, store, progress
+        self.refused_step = refused_step
+        self.origin = None  # the last iterate: where the current line search starts (set by _optimize)
+        lo, hi = obj.robot.bounds()
+        idx = [obj.robot.names.index(n) for n in obj.free]
+        self.lo, self.hi = lo[idx], hi[idx]
+        self.span = self.hi - self.lo
+        self.journal = store.evaluations()
+        self.replayed = 0
+        self.records: list[dict] = []
+        self.memo: dict[bytes, dict] = {}
+        self.scale = None  # |L(x0)|, from the first record
+
+    def x_of(self, z):
+        return np.clip(self.lo + np.asarray(z, dtype=float) * self.span, self.lo, self.hi)
+
+    def z_of(self, x):
+        return (np.asarray(x, dtype=float) - self.lo) / self.span
+
+    def _compute(self, z) -> dict:
+        x = self.x_of(z)
+        t0 = time.perf_counter()
+        rec = {"n": len(self.records), "z": [float(v) for v in z],
+               "params": {n: float(v) for n, v in zip(self.obj.robot.names, np.asarray(self.obj.full(x)))}}
+        try:
+            value, aux, grad = self.obj.value_and_grad(x, self.mode)
+            reason = _rejection(aux, value, grad)
+        except InfeasibleDesignError as e:
+            value, aux, grad, reason = None, {}, None, str(e)
+        if reason:  # strict JSON: a refused point's figures are null, and the reason says why
+            rec.update(status="rejected", L=_finite(value), grad=None if grad is None else [_finite(g) for g in grad],
+                       aux={k: _finite(v) for k, v in aux.items()}, reason=reason)
+        else:
+            rec.update(status="ok", L=value, grad=[float(g) for g in grad], aux=aux)
+        rec["wall_s"] = time.perf_counter() - t0
+        return rec
+
+    def record(self, z) -> dict:
+        z = np.asarray(z, dtype=float)
+        key = z.tobytes()
+        if key in self.memo:
+            return self.memo[key]
+        n = len(self.records)
+        if n < len(self.journal):  # resuming: the optimizer must retrace the recorded path
+            rec = self.journal[n]
+            if not np.array_equal(np.asarray(rec["z"], dtype=float), z):
+                raise RunError(f"{self.store.path}: resume diverged at evaluation {n}: the optimizer asked for a "
+                               f"different point than the journal holds (config or code changed since the run started)")
+            self.replayed += 1
+        else:
+            rec = self._compute(z)
+            self.store.append_evaluation(rec)
+            if rec["status"] == "rejected":
+                self.progress(f"    rejected trial point: {rec['reason']}")
+        self.records.append(rec)
+        self.memo[key] = rec
+        if self.scale is None:  # floor of 1 in the metric's units keeps ftol/gtol meaningful if L0 ≈ 0
+            self.scale = max(abs(rec["L"]), 1.0) if rec["status"] == "ok" else 1.0
+        return rec
+
+    def _scaled(self, rec):
+        return rec["L"] / self.scale, np.asarray(rec["grad"]) * self.span / self.scale
+
+    def __call__(self, z):
+        rec = self.record(z)
+        if rec["status"] == "ok":
+            return self._scaled(rec)
+        if self.refused_step is not None and self.origin is not None:
+            fk, gk = self._scaled(self.record(self.origin))
+            d = np.asarray(z, dtype=float) - np.asarray(self.origin, dtype=float)
+            a, theta = float(gk @ d), self.refused_step
+            if a < 0.0:  # a descent step: the quadratic with its minimum at θ·d (module doc)
+                return fk + a * (1.0 - 0.5 / theta), gk - a / (theta * float(d @ d)) * d
+        # worse than every iterate: they only descend from f(z0)
+        return self._scaled(self.records[0])[0] + 1.0, np.zeros(len(z))
+
+    def elapsed(self) -> float:
+        return float(sum(r["wall_s"] for r in self.records))

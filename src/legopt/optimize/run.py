@@ -1,0 +1,110 @@
+"""An optimization run from its folder: start it, resume it, write its result.
+
+`start` creates the folder (store.py) from a RunConfig and optimizes; `optimize` runs or
+resumes the folder's own configuration to its end. Both take an objective (default: the
+closed-loop rollout objective of the configuration), so the driver can be tested on any
+function with the objective's interface.
+"""
+
+from __future__ import annotations
+
+import shutil
+
+import numpy as np
+
+from ..errors import LegoptError
+from ..export import export_design
+from ..sim.initial_state import solve_initial_state
+from ..sim.tasks import horizon_problem
+from .config import RunConfig, load_config, run_config
+from .journal import Journal
+from .lbfgs import _iteration_record, _print_iteration, _projected_inf, _summary, run
+from .objective import make_objective
+from .store import RunError, RunStore
+
+
+class OptimizationError(LegoptError):
+    """The optimization cannot start (e.g. its initial design is refused)."""
+
+
+def check(cfg: RunConfig, objective=None):
+    """Everything that can refuse a run before it starts, raising a one-line error: bounds, the fixed
+    set, the horizon, a linkage that cannot close. Returns the objective."""
+    cfg.robot.check_bounds(cfg.p0)
+    obj = objective if objective is not None else make_objective(cfg.robot, cfg.spec, cfg.p0, cfg.fixed)
+    why = horizon_problem(cfg.spec.tasks, cfg.spec.steps, cfg.spec.gait)
+    if why:
+        raise OptimizationError(f"{why}; optimize over more steps, or over --tasks stand")
+    solve_initial_state(cfg.robot, cfg.p0)
+    return obj
+
+
+def optimize(store: RunStore, progress=print, objective=None) -> dict:
+    """Run (or resume) the optimization of a run folder to its end; returns result.json's content."""
+    if store.result is not None:
+        progress(f"{store.path}: already finished ({store.result['status']})")
+        return store.result
+    with store.lock():
+        store.check_config()  # a config.json edited since the run started is refused
+        return _optimize(store, progress, objective)
+
+
+def _optimize(store: RunStore, progress, objective) -> dict:
+    cfg = load_config(store.config, str(store.path / "config.json"))
+    obj = objective if objective is not None else make_objective(cfg.robot, cfg.spec, cfg.p0, cfg.fixed)
+    store.repair()  # a kill may have torn the last journal line
+    fun = Journal(obj, cfg.options.mode, store, progress, cfg.options.refused_step)
+    logged = store.iterations()
+    if fun.journal:
+        progress(f"{store.path}: resuming — replaying {len(fun.journal)} journaled evaluations")
+    robot = cfg.robot
+    z0 = fun.z_of(cfg.p0[[robot.names.index(n) for n in obj.free]])
+    first = fun.record(z0)
+    if first["status"] != "ok":
+        raise OptimizationError(f"the initial design is refused: {first['reason']}")
+
+    def log(k, rec):
+        it = _iteration_record(k, fun, rec)
+        if k >= len(logged):  # replayed iterations are already in the log
+            store.append_iteration(it)
+        _print_iteration(progress, it)
+
+    out = run(fun, z0, cfg.options, log, progress)
+    if fun.replayed < len(fun.journal):
+        raise RunError(f"{store.path}: the optimizer finished after {fun.replayed} of the journal's "
+                       f"{len(fun.journal)} evaluations: the journal belongs to a different run")
+    final = out.final
+    pg = _projected_inf(final, fun)
+    status = "converged" if out.success else ("max_iter" if out.iterations >= cfg.options.max_iter else "stopped")
+    result = {
+        "status": status, "success": out.success, "message": out.message,
+        "iterations": out.iterations, "restarts": out.restarts, "evaluations": len(fun.records),
+        "rejected": sum(r["status"] != "ok" for r in fun.records), "elapsed_s": fun.elapsed(),
+        "projected_grad_scaled_inf": pg, "gtol_met": pg <= cfg.options.gtol,
+        "robot": robot.name, "metric": cfg.spec.metric, "free": list(obj.free), "fixed": sorted(cfg.fixed),
+        "steps": cfg.spec.steps, "tasks": list(cfg.spec.tasks),
+        "initial": _summary(first), "final": _summary(final),
+    }
+    p = np.array([final["params"][n] for n in robot.names])
+    store.write_result(result, {"robot": robot.name, "params": final["params"]}, export_design(robot, p))
+    progress(f"{store.path}: {status} after {out.iterations} iterations, {len(fun.records)} evaluations "
+             f"({result['rejected']} rejected): L {first['L']:.6g} → {final['L']:.6g}")
+    return result
+
+
+def start(out, cfg: RunConfig, progress=print, objective=None) -> dict:
+    """Create the run folder `out` and optimize.
+
+    Everything that can refuse the run (`check`) does so before the folder exists; a run that fails
+    or is interrupted before it has journaled a single evaluation leaves no folder either (nothing
+    computed is lost; a retry starts clean). Once an evaluation is journaled the folder stays:
+    `--resume` continues it.
+    """
+    objective = check(cfg, objective)
+    store = RunStore.create(out, run_config(cfg))
+    try:
+        return optimize(store, progress, objective)
+    except BaseException as e:
+        if isinstance(e, OptimizationError) or not store.evaluations():
+            shutil.rmtree(store.path, ignore_errors=True)  # only the refused first evaluation, or nothing
+        raise

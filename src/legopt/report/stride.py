@@ -1,0 +1,76 @@
+"""The paper's Fig. 6: the SMAV, PQ and PZR integrands (metrics.py) over one NOMINAL TROT stride
+of MuJoCo validation runs, one line per design."""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+from typing import Mapping
+
+import jax.numpy as jnp
+import numpy as np
+
+from .. import metrics as mt
+from ..control.planner import GaitConfig
+from ..files import atomic
+from ..sim.tasks import H
+from ..validate.loop import ValidationResult
+from ..validate.model import ValidationError
+
+
+def stride_integrands(result: ValidationResult, gait: GaitConfig = GaitConfig()) -> dict:
+    """Per-step integrands of every metric over the last whole stride after the velocity ramp.
+
+    Each metric is the time mean of its integrand (metrics.integrands). phase runs 0…1 over the
+    stride, whose start is on the gait's grid (settle_time + n·stride_period), so designs line up.
+    """
+    tr = result.traces
+    t = tr.t
+    first = gait.settle_time + gait.ramp_time  # trotting at the full speed from here on
+    T = gait.stride_period
+    # strides sit on the gait's grid [settle + nT, settle + (n+1)T); take the last one whose
+    # samples were all simulated (samples i … j−1)
+    n = int(np.floor((len(t) * H - gait.settle_time) / T + 1e-9)) - 1
+    while n >= 0 and int(round((gait.settle_time + (n + 1) * T) / H)) > len(t):
+        n -= 1
+    start = gait.settle_time + n * T
+    if n < 0 or start < first - 1e-9:
+        raise ValidationError(f"{result.robot}: no whole stride after t = {first:.2f} s in {len(t) * H:.2f} s "
+                              f"simulated{' (it fell)' if result.fell else ''}")
+    i, j = int(round(start / H)), int(round((start + T) / H))
+    parts = mt.integrands(jnp.asarray(tr.u[i:j]), jnp.asarray(tr.tau[i:j]), result.actuated_dofs)
+    return {"t": t[i:j], "phase": (t[i:j] - start) / T, **{k: np.asarray(v) for k, v in parts.items()}}
+
+
+def stride_plot(results_by_label: Mapping[str, ValidationResult], out_png,
+                gait: GaitConfig = GaitConfig()) -> tuple[Path, Path]:
+    """SMAV (log y), PQ, PZR integrands over one NOMINAL TROT stride, one line per design; PNG plus
+    a CSV beside it (label, phase, t, smav, pq, pzr)."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure  # no pyplot: no global backend is touched
+
+    out_png = Path(out_png)
+    data = {lab: stride_integrands(r, gait) for lab, r in results_by_label.items()}
+    fig = Figure(figsize=(13, 3.8))
+    FigureCanvasAgg(fig)
+    axes = fig.subplots(1, len(mt.METRICS))
+    for ax, m in zip(axes, mt.METRICS.values()):
+        for lab, s in data.items():
+            ax.plot(s["phase"], s[m.name], label=lab, lw=1.3)
+        ax.set_title(f"{m.label} integrand [{m.unit}]", fontsize=10)
+        ax.set_xlabel("stride phase")
+        ax.grid(alpha=0.3)
+    axes[0].set_yscale("log")
+    axes[0].legend(fontsize=8)
+    fig.suptitle("NOMINAL TROT in MuJoCo, one stride")
+    fig.tight_layout()
+    with atomic(out_png) as tmp:
+        fig.savefig(tmp, dpi=130)
+    out_csv = out_png.with_suffix(".csv")
+    with atomic(out_csv) as tmp, open(tmp, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["label", "phase", "t", *mt.METRICS])
+        for lab, s in data.items():
+            for r in range(len(s["t"])):
+                w.writerow([lab, f"{s['phase'][r]:.6f}", f"{s['t'][r]:.6f}"] + [f"{s[k][r]:.10g}" for k in mt.METRICS])
+    return out_png, out_csv

@@ -1,0 +1,103 @@
+"""Tracking figures: did the controller do its job? One implementation for our simulator's
+`Trajectory` and MuJoCo's validation trace, which share the fields read here:
+
+    t, q, tau, lam, contact, base_ref, feet_pos, loop_residual, loop_cond, qp_primal, qp_dual
+
+(per control step; q in MuJoCo's qpos convention, lam the controller's contact forces).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..control.planner import GaitConfig
+from ..control.qp import converged
+from .tasks import H, task
+
+SETTLE_CHECK = 0.5  # tracking figures count from this time on, s
+
+
+def stride_speeds(rec, gait: GaitConfig, h: float = H):
+    """Mean forward speed, measured and referenced, over each whole stride after settling."""
+    t = np.asarray(rec.t)
+    x, xr = np.asarray(rec.q[:, 0]), np.asarray(rec.base_ref[:, 0])
+    out = []
+    start = gait.settle_time
+    while start + gait.stride_period <= t[-1] + 1e-9:
+        i, j = int(round(start / h)), int(round((start + gait.stride_period) / h))
+        j = min(j, len(t) - 1)
+        dt = t[j] - t[i]
+        out.append(((x[j] - x[i]) / dt, (xr[j] - xr[i]) / dt, t[i]))
+        start += gait.stride_period
+    return out
+
+
+def stance_drift(rec):
+    """Largest displacement of a stance foot from where it touched down, per foot, m."""
+    c = np.asarray(rec.contact) > 0.5
+    pos = np.asarray(rec.feet_pos)
+    worst = 0.0
+    for f in range(c.shape[1]):
+        k = 0
+        while k < len(c):
+            if c[k, f]:
+                k0 = k
+                while k < len(c) and c[k, f]:
+                    k += 1
+                seg = pos[k0:k, f]
+                worst = max(worst, float(np.linalg.norm(seg - seg[0], axis=1).max()))
+            else:
+                k += 1
+    return worst
+
+
+def qp_failure(rec):
+    """The first step whose QP did not converge (primal or dual residual above tolerance, or not finite), else None."""
+    pr, du = np.asarray(rec.qp_primal), np.asarray(rec.qp_dual)
+    bad = ~converged(pr, du)
+    if not bad.any():
+        return None
+    k = int(np.argmax(bad))
+    return {"step": k, "t": float(np.asarray(rec.t)[k]), "primal_residual": float(pr[k]), "dual_residual": float(du[k])}
+
+
+def roll_pitch_deg(q):
+    """(N, 2) roll and pitch of the base, degrees, from qpos rows (unit quaternion w, x, y, z):
+    `model.spatial.rot_to_rpy` of its rotation, in NumPy (the MuJoCo loop asks every step)."""
+    w, x, y, z = (np.asarray(q, dtype=float)[:, 3 + i] for i in range(4))
+    r20, r21, r22 = 2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)
+    return np.degrees(np.stack([np.arctan2(r21, r22), np.arcsin(np.clip(-r20, -1.0, 1.0))], axis=-1))
+
+
+def tracking(rec, task_name: str, gait: GaitConfig, mu: float, h: float = H) -> dict:
+    """The figures of one task's record (see the module doc for the fields it reads)."""
+    q, tau, lam = (np.asarray(a) for a in (rec.q, rec.tau, rec.lam))
+    n = len(q)
+    if n == 0:
+        return {}
+    k0 = min(int(round(SETTLE_CHECK / h)), n - 1)  # short runs: at least the last step
+    c = np.asarray(rec.contact)[..., None] > 0.5
+    fric = np.maximum(np.abs(lam[..., :2]) - mu * lam[..., 2:3], 0.0).max(axis=-1)
+    fric = np.where(c[..., 0], np.maximum(fric, -lam[..., 2]), 0.0)
+    figures = {
+        "finite": bool(np.isfinite(q).all() and np.isfinite(tau).all()),
+        "height_error_max_m": float(np.abs(q[k0:, 2] - np.asarray(rec.base_ref[k0:, 2])).max()),
+        "roll_pitch_max_deg": float(np.abs(roll_pitch_deg(q)).max()),
+        "stance_drift_max_m": stance_drift(rec),
+        "loop_residual_max_m": float(np.asarray(rec.loop_residual).max()),
+        "loop_condition_max": float(np.asarray(rec.loop_cond).max(initial=0.0)),
+        "torque_max_Nm": float(np.abs(tau).max()),
+        "friction_violation_N": float(fric.max()),
+        "swing_force_max_N": float(np.abs(np.where(c, 0.0, lam)).max()),
+        "qp_primal_residual_max": float(np.nanmax(np.asarray(rec.qp_primal))),
+        "qp_failure": qp_failure(rec),
+    }
+    spec = task(task_name)
+    strides = stride_speeds(rec, gait, h) if spec.trot else []
+    if strides:  # whole strides only: a short run may hold none
+        # tolerance: 10 % of the target speed; trotting in place gets 10 % of the nominal 0.4 m/s
+        figures["stride_speed_m_s"] = [round(v, 4) for v, _, _ in strides]
+        figures["stride_speed_ref_m_s"] = [round(v, 4) for _, v, _ in strides]
+        figures["stride_speed_error_max_m_s"] = float(max(abs(v - vr) for v, vr, _ in strides))
+        figures["stride_speed_tolerance_m_s"] = 0.1 * max(spec.speed, 0.4)
+    return figures

@@ -1,0 +1,358 @@
+"""Sim-to-sim validation: the same planner and QP whole-body controller drive the exported
+MJCF in MuJoCo (soft contacts with friction, loops as `connect` equalities, implicit
+integration), the paper's ODE check (§VI) with today's simulator.
+
+Loop (zero-order hold at the controller's rate h = 8.3 ms):
+
+    for k = 0, 1, …:   t_k = k·h
+        read MuJoCo's qpos, qvel (they are exactly our q, u: free joint first, hinges in tree order)
+        τ_k, planner state ← `control.step.control_step`, the step of our simulator, at (q, u, t_k)
+        d.ctrl ← clip(τ_k, ±torque limit);  mj_step n_k times
+
+Timing: h/dt is not an integer for dt = 2 ms (4.15), so step k holds its torque for the
+substeps whose start time, rounded to the MuJoCo grid, falls in [t_k, t_{k+1}):
+n_k = round((k+1)h/dt) − round(kh/dt) (4 or 5 at dt = 2 ms). MuJoCo's d.time at sample k is
+then round(kh/dt)·dt, within dt/2 of the controller's t_k = k·h, and the offset never
+accumulates (it is recorded as `time_mujoco`). The controller keeps t_k = k·h so the gait
+schedule and base reference are exactly those of our simulator.
+
+MuJoCo model adjustments (`model.ModelTuning`, applied to the loaded MjModel; the exported MJCF
+is left as is) are documented there.
+
+Measured (NOMINAL TROT, 4.2 s, dt = 2 ms, implicitfast): Dog V2 and five of the six paper
+optima trot with height error ≤ 0.8 mm, loop gaps ≤ 0.05 mm and SMAV/PQ/PZR within 3–15 % of
+our simulator. paper:V3-PQ trots too but its loops open by up to 4.5 mm in violent hind swings
+(our own simulator diverges on it at 0.7 s). The Table II *initial* V3 designs are exact-
+parallelogram pantographs (b1 = b3, b2 = b4) that pass their change point (all four pivots in
+line, where the linkage may continue as an anti-parallelogram) in every hind swing. Exported
+bare, MuJoCo's linkage takes the other branch there (HL at t = 2.06 s: knee + ankle angle, zero
+on the parallelogram branch, reaches 1.5 rad by 2.5 s) and the robot falls at 2.3–2.6 s. Exported
+with the redundant link a builder adds (`model.tree.Guide`, a tendon equality), all four run
+all four tasks: height error < 1 mm, loop gaps ≤ 0.06 mm (`ModelTuning.guides` switches it).
+A falling run's `cause` names the worst near-singular loop (`_singularity_note`).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import time
+from dataclasses import dataclass, field, fields
+from functools import partial
+from pathlib import Path
+from typing import Callable, NamedTuple
+
+import jax
+import jax.numpy as jnp
+import mujoco
+import numpy as np
+
+from .. import metrics as mt
+from ..control import planner as pl
+from ..control.planner import GaitConfig
+from ..control.qp import converged
+from ..control.step import Controller, control_step, controller
+from ..control.wbc import WBCConfig
+from ..designs.base import Robot
+from ..export import export_design
+from ..files import atomic, strict
+from ..model import loops
+from ..sim import tasks as tk
+from ..sim.tracking import SETTLE_CHECK, roll_pitch_deg, tracking
+from .model import ModelTuning, ValidationError, actuator_map, connect_sites, foot_forces, foot_geoms, load_model, warnings
+
+
+@dataclass(frozen=True)
+class FallCriteria:
+    """When a run counts as a fall (then it stops and reports why)."""
+
+    height_tol: float = 0.05  # |z − z_ref| after `settle`, m
+    height_tol_early: float = 0.10  # before `settle` (the start-up transient), m
+    settle: float = SETTLE_CHECK  # s
+    roll_pitch_max_deg: float = 30.0
+    # A QP whose equality residual is this large did not find a force distribution at all
+    # (the state left what the controller can handle); smaller misses are only recorded.
+    qp_primal_max: float = 1e-3
+
+
+@dataclass(frozen=True)
+class Settings:
+    """How MuJoCo runs and judges a design (everything but the design and the task)."""
+
+    dt: float = 0.002  # MuJoCo time step, s
+    integrator: str = "implicitfast"
+    tuning: ModelTuning = ModelTuning()
+    fall: FallCriteria = FallCriteria()
+    wbc: WBCConfig = WBCConfig()
+    gait: GaitConfig = GaitConfig()
+    # the controller sees the measured state mapped onto closed loops (`model.loops.consistent_state`);
+    # recorded traces and metrics are MuJoCo's own q, u either way. Off by default: with stiff connects
+    # (ModelTuning) it changed no outcome measured (V3 presets, 4.2 s), and the raw measured state is
+    # the plainer test of the controller.
+    loop_consistent_state: bool = False
+
+
+class Trace(NamedTuple):
+    """Per control step k (leading axis), like `sim.rollout.Trajectory` where the fields are shared."""
+
+    t: np.ndarray  # (K,) controller time k·h
+    time_mujoco: np.ndarray  # (K,) MuJoCo's time at the sample
+    q: np.ndarray  # (K, nq) MuJoCo's qpos, the state the controller saw
+    u: np.ndarray  # (K, nv) MuJoCo's qvel
+    tau: np.ndarray  # (K, nτ) applied torques (clipped to the limits)
+    tau_cmd: np.ndarray  # (K, nτ) the controller's torques
+    contact: np.ndarray  # (K, 4) planned contact flags
+    grf: np.ndarray  # (K, 4, 3) MuJoCo's ground reaction forces on the feet, world frame, mean over the substeps
+    lam: np.ndarray  # (K, 4, 3) the controller's planned contact forces
+    base_ref: np.ndarray  # (K, 3)
+    base_vel_ref: np.ndarray  # (K, 3)
+    feet_pos: np.ndarray  # (K, 4, 3) foot sites (sphere centres), world
+    feet_ref: np.ndarray  # (K, 4, 3)
+    loop_residual: np.ndarray  # (K,) largest gap between a loop's two connect sites, m
+    loop_cond: np.ndarray  # (K, n_loops) passive-joint condition number of each loop
+    qp_primal: np.ndarray  # (K,)
+    qp_dual: np.ndarray  # (K,)
+
+
+@dataclass(frozen=True)
+class ValidationResult:
+    robot: str
+    params: dict
+    task: str
+    dt: float
+    integrator: str
+    duration: float  # requested simulated time, s
+    simulated: float  # simulated time actually completed, s
+    fell: bool
+    fall_time: float | None
+    cause: str | None
+    metrics: dict  # smav, pq, pzr from MuJoCo's applied torques and joint velocities (None: too short)
+    tracking: dict
+    wall_time_s: float
+    traces: Trace = field(repr=False)
+    tau_limit: np.ndarray = field(repr=False, default=None)  # per τ entry, from the MJCF
+    foot_radius: float = 0.0
+    actuated_dofs: tuple[int, ...] = ()  # velocity index of each τ entry
+
+    def to_dict(self) -> dict:
+        skip = ("traces", "tau_limit", "actuated_dofs")
+        return {f.name: getattr(self, f.name) for f in fields(self) if f.name not in skip}
+
+
+# --------------------------------------------------------------------------- controller
+
+
+@partial(jax.jit, static_argnames=("consistent",))
+def _control(ctrl: Controller, q, u, t, ps, consistent: bool):
+    """One step of exactly what `simulate` does inside its scan (after the loop-consistent state
+    mapping when `consistent`): (τ, planner state, diagnostics). The controller bundle is an
+    argument, so every design of a robot reuses one compilation."""
+    if consistent:
+        q, u = loops.consistent_state(ctrl.topo, ctrl.geom, q, u)
+    _, tg, out, ps = control_step(ctrl, q, u, t, ps)
+    diag = {
+        "contact": tg.contact, "base_ref": tg.base.pos, "base_vel_ref": tg.base.vel,
+        "lam": out.lam_feet, "feet_ref": tg.feet_pos,
+        "qp_primal": out.sol.primal_residual, "qp_dual": out.sol.dual_residual,
+        # how close each loop is to its singular pose (passive-joint Jacobian), for diagnosis
+        "loop_cond": loops.passive_condition_numbers(ctrl.topo, ctrl.geom, q),
+    }
+    return out.tau, ps, diag
+
+
+# --------------------------------------------------------------------------- the loop
+
+
+def _substeps(k: int, dt: float, h: float = tk.H) -> int:
+    """MuJoCo steps that hold control k: round((k+1)h/dt) − round(kh/dt) (see module doc)."""
+    r = lambda x: int(np.floor(x + 0.5))  # noqa: E731  (not banker's rounding)
+    return r((k + 1) * h / dt) - r(k * h / dt)
+
+
+def horizon(steps: int | None = None, duration: float | None = None) -> int:
+    """Control steps from --steps or --duration (default: a task's N steps), checked."""
+    if steps is not None and duration is not None:
+        raise ValidationError("give steps or duration, not both")
+    if duration is not None:
+        if isinstance(duration, bool) or not isinstance(duration, (int, float)) or not math.isfinite(duration):
+            raise ValidationError(f"duration must be a finite number of seconds, got {duration!r}")
+        steps = tk.steps_of(duration)
+        if steps < 1:
+            raise ValidationError(f"duration {duration} s is shorter than one control step ({tk.H} s)")
+    steps = tk.N if steps is None else steps
+    if isinstance(steps, bool) or not isinstance(steps, int) or steps < 1:
+        raise ValidationError(f"steps must be a whole number ≥ 1, got {steps!r}")
+    return steps
+
+
+def validate(robot: Robot, p, task: str = "nominal-trot", steps: int | None = None, duration: float | None = None,
+             settings: Settings = Settings(), perturb: Callable | None = None, qvel_offset=None) -> ValidationResult:
+    """Run design p on `task` in MuJoCo under our planner + WBC; metrics, tracking, traces.
+
+    steps or duration (simulated seconds): the horizon, default N = 508 steps (the task length).
+    perturb(model, data, t): called before each control step (e.g. to set d.xfrc_applied).
+    qvel_offset: added to the home keyframe's qvel (an initial kick).
+    A fall (see FallCriteria) stops the run; the result says when and why, with the metrics
+    and figures of the steps completed. Infeasible designs raise InfeasibleDesignError.
+    """
+    wall0 = time.perf_counter()
+    try:
+        spec = tk.task(task)
+    except ValueError as e:
+        raise ValidationError(str(e)) from None
+    steps = horizon(steps, duration)
+    s = settings
+    if not (isinstance(s.dt, (int, float)) and 0.0 < s.dt <= tk.H):
+        raise ValidationError(f"time step dt = {s.dt} s must lie in (0, {tk.H}] s")
+    p = np.asarray(p, dtype=float)
+    topo = robot.topology
+    m = load_model(export_design(robot, p), s.dt, s.integrator, s.tuning)
+    d = mujoco.MjData(m)
+    mujoco.mj_resetDataKeyframe(m, d, mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_KEY, "home"))
+    if qvel_offset is not None:
+        d.qvel[:] += np.asarray(qvel_offset, dtype=float)
+    mujoco.mj_forward(m, d)
+
+    act = actuator_map(m, topo)
+    tau_lim = m.actuator_ctrlrange[:, 1][np.argsort(act)]  # per τ entry (the MJCF's limits)
+    foot_site = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, topo.site_names[i]) for i in topo.feet]
+    foot_index = {mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, topo.site_names[i]): k for k, i in enumerate(topo.feet)}
+    assert set(foot_index) == set(foot_geoms(m)), "every foot site has its collision sphere"
+    cs = connect_sites(m)
+
+    ctrl = controller(topo, robot.build(jnp.asarray(p)), s.wbc, s.gait, tk.H, tk.reference(task),
+                      jnp.asarray(d.qpos[:3].copy()))
+    ps = pl.planner_init(jnp.asarray(d.site_xpos[foot_site].copy()))
+    warn0 = warnings(d)
+
+    rows: list[Trace] = []
+    fell, fall_time, cause = False, None, None
+    for k in range(steps):
+        t = k * tk.H
+        if perturb is not None:
+            perturb(m, d, t)
+            mujoco.mj_kinematics(m, d)
+        # the sample: state, feet and loop gaps now (site_xpos is current: see the end of the loop)
+        q, u = d.qpos.copy(), d.qvel.copy()
+        feet_now = d.site_xpos[foot_site].copy()
+        gap = np.linalg.norm(d.site_xpos[cs[:, 0]] - d.site_xpos[cs[:, 1]], axis=1).max() if len(cs) else 0.0
+        if not (np.isfinite(q).all() and np.isfinite(u).all()):
+            fell, fall_time, cause = True, t, f"MuJoCo state became non-finite at t = {t:.3f} s"
+            break
+        tau, ps, diag = _control(ctrl, jnp.asarray(q), jnp.asarray(u), t, ps, consistent=s.loop_consistent_state)
+        tau, diag = np.asarray(tau), {kk: np.asarray(v) for kk, v in diag.items()}
+        why = _fall_check(q, diag, tau, t, s.fall)
+        if why:
+            fell, fall_time, cause = True, t, why
+            break
+        applied = np.clip(tau, -tau_lim, tau_lim)
+        d.ctrl[:] = applied[act]
+        grf = np.zeros((len(topo.feet), 3))
+        n = _substeps(k, s.dt)
+        for _ in range(n):
+            mujoco.mj_step(m, d)
+            grf += foot_forces(m, d, foot_index) / n  # the force of each substep (efc of its start)
+        mujoco.mj_kinematics(m, d)  # site_xpos of the new state (mj_step leaves the pre-step ones)
+        rows.append(Trace(t=t, time_mujoco=d.time - n * s.dt, q=q, u=u, tau=applied, tau_cmd=tau, grf=grf,
+                          feet_pos=feet_now, loop_residual=gap, **diag))
+        new = warnings(d) - warn0
+        if new.any():
+            names = ", ".join(f"{mujoco.mjtWarning(i).name} ×{c}" for i, c in enumerate(new) if c)
+            fell, fall_time, cause = True, t + tk.H, f"MuJoCo warning {names} during t = {t:.3f}…{t + tk.H:.3f} s"
+            break
+
+    traces = _stack(rows, topo)
+    if fell and len(topo.loops) and len(rows):
+        cause += _singularity_note(traces, [lp.name for lp in topo.loops])
+    metrics = _metrics(traces, topo.actuated_dofs)
+    return ValidationResult(
+        robot=robot.name, params=dict(zip(robot.names, map(float, p))), task=task, dt=s.dt, integrator=s.integrator,
+        duration=steps * tk.H, simulated=len(rows) * tk.H, fell=fell, fall_time=fall_time, cause=cause,
+        metrics=metrics, tracking=_tracking(traces, task, s, tau_lim, topo.foot_radius),
+        wall_time_s=time.perf_counter() - wall0, traces=traces, tau_limit=tau_lim, foot_radius=topo.foot_radius,
+        actuated_dofs=topo.actuated_dofs,
+    )
+
+
+def _stack(rows: list[Trace], topo) -> Trace:
+    """The per-step rows as one Trace of arrays (empty arrays of the right shapes if none)."""
+    if rows:
+        return Trace(*(np.asarray(np.stack([np.asarray(v, dtype=float) for v in col])) for col in zip(*rows)))
+    nf = len(topo.feet)
+    shapes = {"q": (topo.nq,), "u": (topo.nv,), "tau": (topo.nu_act,), "tau_cmd": (topo.nu_act,), "contact": (nf,),
+              "grf": (nf, 3), "lam": (nf, 3), "base_ref": (3,), "base_vel_ref": (3,), "feet_pos": (nf, 3),
+              "feet_ref": (nf, 3), "loop_cond": (len(topo.loops),)}
+    return Trace(*(np.zeros((0, *shapes.get(f, ()))) for f in Trace._fields))
+
+
+LOOP_SINGULAR_KAPPA = 100.0  # passive-joint condition number beyond which a loop is "near singular"
+
+
+def _singularity_note(tr: Trace, loop_names) -> str:
+    """Why a linkage robot may have fallen: the worst near-singular pose of its loops, if any.
+
+    Measured on the Table II initial V3 designs: their exact-parallelogram pantographs go flat
+    (κ > 10³) in hind swings, and there MuJoCo's linkage can leave the parallelogram branch.
+    """
+    kap = tr.loop_cond
+    k, j = np.unravel_index(np.argmax(kap), kap.shape)
+    if not kap[k, j] > LOOP_SINGULAR_KAPPA:
+        return ""
+    return f"; before it, loop {loop_names[j]} passed near its singular pose (κ = {kap[k, j]:.0f} at t = {tr.t[k]:.3f} s)"
+
+
+def _fall_check(q, diag, tau, t, fall: FallCriteria) -> str | None:
+    """A human-readable reason if the measured state or the controller says the robot fell."""
+    z, zr = q[2], float(diag["base_ref"][2])
+    tol = fall.height_tol if t >= fall.settle - 1e-9 else fall.height_tol_early
+    if abs(z - zr) > tol:
+        return f"base height {z:.3f} m left {zr:.3f} ± {tol:.2f} m at t = {t:.3f} s"
+    rp = roll_pitch_deg(q[None])[0]
+    if np.abs(rp).max() > fall.roll_pitch_max_deg:
+        which = "roll" if abs(rp[0]) >= abs(rp[1]) else "pitch"
+        return f"{which} {rp[0] if which == 'roll' else rp[1]:.1f}° beyond ±{fall.roll_pitch_max_deg:g}° at t = {t:.3f} s"
+    if not np.isfinite(tau).all():
+        return f"controller returned non-finite torques at t = {t:.3f} s"
+    pr = float(diag["qp_primal"])
+    if not np.isfinite(pr) or pr > fall.qp_primal_max:
+        return f"WBC QP failed (primal residual {pr:.2e}) at t = {t:.3f} s"
+    return None
+
+
+# --------------------------------------------------------------------------- figures
+
+
+def _metrics(tr: Trace, actuated_dofs) -> dict:
+    """SMAV, PQ, PZR exactly as metrics.py, from the applied τ and MuJoCo's qvel, per control step."""
+    if len(tr.t) < 2:
+        return {**{k: None for k in mt.METRICS}, "reason": f"{len(tr.t)} control step(s) completed: no mean to take"}
+    return {k: float(v) for k, v in mt.all_metrics(jnp.asarray(tr.u), jnp.asarray(tr.tau), actuated_dofs).items()}
+
+
+def _tracking(tr: Trace, task: str, s: Settings, tau_lim, foot_radius: float) -> dict:
+    """The shared tracking figures (sim.tracking) and MuJoCo's own: saturation, measured swing
+    forces, QP failures, the time offset, how deep the feet sink."""
+    if len(tr.t) == 0:
+        return {}
+    out = tracking(tr, task, s.gait, s.wbc.mu)
+    bad = ~converged(tr.qp_primal, tr.qp_dual)
+    stance = tr.contact > 0.5
+    out.update({
+        "torque_saturation_fraction": float((np.abs(tr.tau_cmd) >= 0.99 * tau_lim).any(axis=1).mean()),
+        "grf_swing_max_N": float(np.linalg.norm(tr.grf, axis=-1)[~stance].max(initial=0.0)),
+        "qp_failures": int(bad.sum()),
+        "time_offset_max_s": float(np.abs(tr.time_mujoco - tr.t).max()),
+        # how deep the foot spheres sink into the soft ground (site = sphere centre)
+        "foot_penetration_max_m": float(np.maximum(foot_radius - tr.feet_pos[..., 2], 0.0).max()),
+    })
+    return out
+
+
+def save_npz(result: ValidationResult, path) -> Path:
+    """Per-step traces (the Trace fields) and a JSON summary, written atomically."""
+    path = Path(path)
+    with atomic(path) as tmp:
+        with open(tmp, "wb") as f:  # a file object: numpy appends no second ".npz"
+            np.savez_compressed(f, **result.traces._asdict(), tau_limit=result.tau_limit,
+                                summary=np.array(json.dumps(strict(result.to_dict()), allow_nan=False)))
+    return path
