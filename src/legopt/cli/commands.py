@@ -121,6 +121,9 @@ def evaluate(args, outputs: Outputs) -> dict:
 
 # Two FD steps whose gradients differ by more than this (relative) mean the loss is too stiff for FD there.
 FD_AGREEMENT = 1e-2
+# Passive-joint condition number above which a chain is near singular (validate.loop: LOOP_SINGULAR_KAPPA):
+# measured at the default Dog V3 (κ ≈ 2000), central FD at 1e-5 fails or is off by 10×.
+STIFF_KAPPA = 100.0
 
 
 def gradient(args, outputs: Outputs) -> dict:
@@ -136,13 +139,19 @@ def gradient(args, outputs: Outputs) -> dict:
     t0 = time.perf_counter()
     if args.mode == "fd":
         step = args.fd_step or FD_STEP
-        value, aux, grad, schemes = obj.fd_gradient(x, step)
+        value, aux, grad, schemes, failures = obj.fd_gradient(x, step)
         out["wall_time_s"] = time.perf_counter() - t0
-        _, _, grad2, _ = obj.fd_gradient(x, 2 * step)
+        _, _, grad2, _, failures2 = obj.fd_gradient(x, 2 * step)
+        failures = failures2 | failures
+        if failures:
+            warnings.append(f"no finite difference for {', '.join(failures)}: {'; '.join(failures.values())} "
+                            f"(the design is that close to failing; --mode reverse gives the exact gradient)")
+        # below the round-off of a difference quotient (the rollout is accurate to ~1e-12) a component is zero
+        noise = 1e-11 * max(abs(value), 1.0) / step
         scale = np.maximum(np.abs(grad), np.abs(grad2))
-        off = np.abs(grad - grad2) > FD_AGREEMENT * np.maximum(scale, 1e-12 * max(abs(value), 1.0))
+        off = (np.abs(grad - grad2) > FD_AGREEMENT * np.maximum(scale, noise)) & np.isfinite(grad) & np.isfinite(grad2)
         out["fd"] = {"step": step, "schemes": schemes, "gradient_at_2step": dict(zip(obj.free, map(float, grad2))),
-                     "disagree": [n for n, o in zip(obj.free, off) if o]}
+                     "disagree": [n for n, o in zip(obj.free, off) if o], "failures": failures}
         if off.any():
             worst = float(np.max(np.abs(grad - grad2)[off] / scale[off]))
             warnings.append(f"finite differences with steps {step:g} and {2 * step:g} disagree on "
@@ -155,6 +164,10 @@ def gradient(args, outputs: Outputs) -> dict:
         t0 = time.perf_counter()  # a second call shows the cost without compilation
         obj.value_and_grad(x, args.mode)
         out["wall_time_compiled_s"] = time.perf_counter() - t0
+    if aux["cond_max"] > STIFF_KAPPA:
+        warnings.append(f"a closed chain passes near its singular pose along the rollouts (passive-joint κ up to "
+                        f"{aux['cond_max']:.0f}): L is stiff at this design, and finite differences need steps far "
+                        f"below 1e-5 to agree with the exact gradient")
     return {**out, "value": value, "parts": aux, "gradient": dict(zip(obj.free, map(float, grad))),
             "warnings": warnings}
 
@@ -209,15 +222,16 @@ def optimize(args, outputs: Outputs) -> dict:
             raise RunError(f"--resume continues {args.out} with its own configuration, but "
                            f"{'; '.join(conflicts)}: drop them, or start a new run with another --out")
         return run.optimize(store, progress)
-    outputs.folder(args.out, "--out")
+    out = outputs.folder(args.out, "--out")
     robot = get_robot(args.robot or DEFAULT_ROBOT)
     p0, init_name = _initial_design(robot, args.init)
     spec = ObjectiveSpec(metric=args.metric or "smav", steps=args.steps or tk.N, tasks=tuple(args.tasks or tk.DEFAULT))
     options = Options(max_iter=args.max_iter or Options.max_iter, mode=args.mode or Options.mode)
     cfg = RunConfig(robot, p0, spec, tuple(args.fix or ()), options, init_name)
+    run.check(cfg)  # refusals first: a refused run prints one line and nothing else
     progress(f"optimizing {robot.name} ({init_name or 'defaults'}) for {spec.metric.upper()}, "
              f"{len(spec.tasks)} tasks × {spec.steps} steps, fixed: {', '.join(cfg.fixed) or 'none'} → {args.out}")
-    return run.start(args.out, cfg, progress)
+    return run.start(out, cfg, progress)
 
 
 def table(args, outputs: Outputs) -> dict:

@@ -44,18 +44,18 @@ class Outputs:
 
     def file(self, path, option: str) -> Path:
         """A file the command will write: its folder exists (made if needed) and takes files."""
-        path = Path(path)
+        path = Path(os.path.abspath(path))
         if path.is_dir():
             raise OutputError(f"{option} {path} is a folder; give a file name")
-        self._folder(path.parent if str(path.parent) else Path("."), option)
+        self._folder(path.parent, option)
         return path
 
     def folder(self, path, option: str) -> Path:
         """A folder the command will create and fill (its parent is checked and made)."""
-        path = Path(path)
+        path = Path(os.path.abspath(path))
         if path.exists() and not path.is_dir():
             raise OutputError(f"{option} {path} exists and is not a folder")
-        self._folder(path.parent if str(path.parent) else Path("."), option)
+        self._folder(path.parent, option)
         return path
 
     def discard(self) -> None:

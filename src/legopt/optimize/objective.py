@@ -37,6 +37,7 @@ import numpy as np
 
 from .. import metrics as mt
 from ..control import planner as pl
+from ..control.qp import converged
 from ..control.wbc import WBCConfig
 from ..designs.base import Robot
 from ..errors import ConfigError, DesignError
@@ -180,27 +181,37 @@ class Objective:
         return float(val), {k: float(v) for k, v in aux.items()}
 
     def fd_gradient(self, x, step: float = FD_STEP):
-        """(L, aux, dL/dx, schemes) by finite differences of `step`: central where x ± step lies inside
-        the bounds, else one-sided of second order, (−3L(x) + 4L(x ± step) − L(x ± 2 step)) / (±2 step)
-        (schemes[name] says which: "central", "forward" or "backward")."""
+        """(L, aux, dL/dx, schemes, failures) by finite differences of `step`: central where x ± step lies
+        inside the bounds, else one-sided of second order, (−3L(x) + 4L(x ± step) − L(x ± 2 step)) / (±2 step).
+        schemes[name] says which ("central", "forward" or "backward"); failures[name] why a component is
+        not finite (a perturbed rollout that is not, or whose QP stopped converging)."""
         x = np.asarray(x, dtype=float)
         lo, hi = (b[self._free_idx] for b in self.robot.bounds())
         val, aux = self.value(x)
-        g, schemes = np.zeros_like(x), {}
+        g, schemes, failures = np.zeros_like(x), {}, {}
         for i, name in enumerate(self.free):
             e = np.zeros_like(x)
             e[i] = step
+
+            def at(k):  # L at x + k·e, noting why it is not to be trusted
+                v, a = self.value(x + k * e)
+                if not np.isfinite(v) or not converged(a["qp_primal_max"], a["qp_dual_max"]):
+                    failures[name] = (f"the rollout at {name} {'+' if k > 0 else '−'} {abs(k) * step:g} "
+                                      + ("is not finite" if not np.isfinite(v) else
+                                         f"has a QP that stopped converging (primal residual {a['qp_primal_max']:.1e})"))
+                return v
+
             if x[i] - step >= lo[i] and x[i] + step <= hi[i]:
                 schemes[name] = "central"
-                g[i] = (self.value(x + e)[0] - self.value(x - e)[0]) / (2 * step)
+                g[i] = (at(1) - at(-1)) / (2 * step)
             else:
                 sign = 1.0 if x[i] + 2 * step <= hi[i] else -1.0
                 if not lo[i] <= x[i] + sign * 2 * step <= hi[i]:
                     raise DesignError(f"parameter {name}: its range [{lo[i]:g}, {hi[i]:g}] is narrower than "
                                       f"two finite-difference steps of {step:g}")
                 schemes[name] = "forward" if sign > 0 else "backward"
-                g[i] = (-3 * val + 4 * self.value(x + sign * e)[0] - self.value(x + 2 * sign * e)[0]) / (2 * sign * step)
-        return val, aux, g, schemes
+                g[i] = (-3 * val + 4 * at(sign) - at(2 * sign)) / (2 * sign * step)
+        return val, aux, g, schemes, failures
 
     def value_and_grad(self, x, mode: str = "reverse"):
         """(L, aux, dL/dx) with dL/dx over the free parameters, in the given mode."""

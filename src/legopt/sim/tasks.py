@@ -11,8 +11,9 @@ import math
 from dataclasses import dataclass
 
 import jax.numpy as jnp
+import numpy as np
 
-from ..control.planner import GaitConfig, Reference
+from ..control.planner import GaitConfig, Reference, contact_schedule
 from ..errors import ConfigError
 
 H = 0.0083  # control and integration step h, s
@@ -86,16 +87,18 @@ def steps_of(duration: float, h: float = H) -> int:
     return int(round(duration / h))
 
 
-def gait_start_step(gait: GaitConfig, h: float = H) -> int:
-    """The first step at which a trot lifts a foot (after the settle phase)."""
-    return math.ceil(gait.settle_time / h - 1e-9)
+def first_swing_step(gait: GaitConfig, h: float = H) -> int:
+    """The first step (0-based) at which a trot has a foot in the air (after the settle phase)."""
+    k = np.arange(int(np.ceil((gait.settle_time + gait.stride_period) / h)) + 1)
+    contact, _ = contact_schedule(jnp.asarray(k * h)[:, None], Reference(1.0, 0.0, 1.0), gait)
+    return int(k[np.argmax(np.asarray(contact).min(axis=-1) < 0.5)])
 
 
 def horizon_problem(names, steps: int, gait: GaitConfig, h: float = H) -> str | None:
-    """Why `steps` is too short for the trot tasks among `names` (their feet never lift), else None."""
-    first = gait_start_step(gait, h)
+    """Why `steps` is too short for the trot tasks among `names` (no foot ever lifts), else None."""
+    first = first_swing_step(gait, h)
     trots = [n for n in names if task(n).trot]
     if trots and steps <= first:
-        return (f"{steps} steps end before trotting starts (step {first + 1}, after the {gait.settle_time:g} s "
-                f"settle): {', '.join(trots)} would only stand")
+        return (f"{steps} steps end before the first foot lifts (step {first + 1}, t = {first * h:.3f} s, after the "
+                f"{gait.settle_time:g} s settle): {', '.join(trots)} would only stand")
     return None
