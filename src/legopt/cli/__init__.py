@@ -31,24 +31,23 @@ def _names(text: str) -> tuple[str, ...]:
     return out
 
 
-def _count(text: str) -> int:
-    try:
-        v = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
-    if v < 1:
-        raise argparse.ArgumentTypeError(f"must be ≥ 1, got {v}")
-    return v
+def _number(cast, what: str, least):
+    """An argparse type: `cast` of the text, finite, and ≥ least (whole numbers) or > least (reals)."""
+
+    def parse(text: str):
+        try:
+            v = cast(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected {what}, got {text!r}") from None
+        if not math.isfinite(v) or (v < least if cast is int else v <= least):
+            raise argparse.ArgumentTypeError(f"must be a finite number {'≥' if cast is int else '>'} {least}, got {text}")
+        return v
+
+    return parse
 
 
-def _positive(text: str) -> float:
-    try:
-        v = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
-    if not math.isfinite(v) or v <= 0:
-        raise argparse.ArgumentTypeError(f"must be a finite number > 0, got {text}")
-    return v
+_count = _number(int, "a whole number", 1)
+_positive = _number(float, "a number", 0)
 
 
 def build_parser() -> argparse.ArgumentParser:
