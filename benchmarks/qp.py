@@ -31,7 +31,8 @@ def controller_qp(robot, p):
     q, u = initial_state(robot, jnp.asarray(p), jnp.asarray(robot.initial_guess(p)))
     D = dyn.dynamics(topo, geom, q, u)
     base = pl.base_reference(0.9, tk.reference("nominal-trot"), pl.GaitConfig(), q[:3])
-    tg = pl.Targets(base, D.feet_pos + 0.01, jnp.zeros((4, 3)), jnp.zeros((4, 3)), jnp.array([1.0, 0.0, 0.0, 1.0]))
+    tg = pl.Targets(base, D.feet_pos + 0.01, jnp.zeros((4, 3)), jnp.zeros((4, 3)), jnp.array([1.0, 0.0, 0.0, 1.0]),
+                    jnp.zeros(4))
     return assemble(topo, geom, WBCConfig(), tk.H, q, u, D, sp.quat_to_rot(q[3:7]), tg)
 
 

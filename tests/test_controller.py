@@ -69,7 +69,8 @@ def controller_qps(robot, p, n=4, seed=0):
         D = dyn.dynamics(topo, geom, jnp.asarray(q), jnp.asarray(u))
         base = pl.base_reference(0.9, spec, pl.GaitConfig(), jnp.asarray(q0[:3]))
         contact = jnp.array([1.0, 0.0, 0.0, 1.0]) if k % 2 else jnp.array([0.0, 1.0, 1.0, 0.0])
-        tg = pl.Targets(base, D.feet_pos + 0.01 * rng.normal(size=(4, 3)), jnp.zeros((4, 3)), jnp.zeros((4, 3)), contact)
+        tg = pl.Targets(base, D.feet_pos + 0.01 * rng.normal(size=(4, 3)), jnp.zeros((4, 3)), jnp.zeros((4, 3)), contact,
+                        jnp.zeros(4))
         R = sp.quat_to_rot(jnp.asarray(q[3:7]))
         out.append(assemble(topo, geom, WBC, tk.H, jnp.asarray(q), jnp.asarray(u), D, R, tg))
     return out

@@ -136,7 +136,7 @@ def _rollout(spec, dv):
         t = k * DT
         ref = base_reference(t, spec, CFG, BASE0)
         state, tg = plan(state, t, spec, CFG, ref.pos, ref.vel + dv,
-                         ref.pos + HIP_OFFSETS, feet, BASE0)
+                         ref.pos + HIP_OFFSETS, feet, BASE0, DT)
         return (state, tg.feet_pos), (tg, state)
     return jax.lax.scan(step, (planner_init(FEET0), FEET0), jnp.arange(N_STEPS))[1]
 
@@ -169,23 +169,29 @@ def test_rollout_stance_and_swing(name):
     # the ground stays where it was (touchdown errors do not accumulate)
     z = fp[:, :, 2]
     assert z.min() > -1e-12 and z.max() < CFG.swing_height + 1e-3
-    assert np.abs(st.stance_pos[:, :, 2]).max() < 1e-3
+    assert np.all(st.stance_pos[:, :, 2] == 0.0)  # the stance target z is the ground (FEET0: z = 0)
     for foot in range(4):
         swing = c[:, foot] == 0
         edges = np.diff(np.r_[0, swing.astype(int), 0])
         for a, b in zip(np.nonzero(edges == 1)[0], np.nonzero(edges == -1)[0]):
             if b - a > 30:                                         # complete swings only
                 np.testing.assert_allclose(z[a:b, foot].max(), CFG.swing_height, atol=1e-3)
-    # in steady-state swing the target vel/acc are the time derivatives of the target
-    # pos/vel (the re-planned foothold hardly moves); the cubic makes central
-    # differences of pos off by h^2/6 * jerk (~4 mm/s) and of vel exact, except at
-    # the steps straddling the apex knot, where the acceleration jumps (C1 spline)
+    # in swing the target vel/acc are the backward and second differences of the sampled
+    # targets, as semi-implicit Euler moves a foot (exact here: with the measured velocity
+    # on its reference the re-planned foothold does not move)
     t = np.arange(N_STEPS) * DT
     inner = (c[1:-1] == 0) & (c[2:] == 0) & (c[:-2] == 0) & (t[1:-1, None] > 2.0)
     fv, fa = tg.feet_vel, tg.feet_acc
-    ev = np.abs(fv[1:-1] - (fp[2:] - fp[:-2]) / (2 * DT)).max(-1)[inner]
-    ea = np.abs(fa[1:-1] - (fv[2:] - fv[:-2]) / (2 * DT)).max(-1)[inner]
-    assert np.percentile(ev, 90) < 0.01 and np.percentile(ea, 90) < 1e-9
+    ev = np.abs(fv[1:-1] - (fp[1:-1] - fp[:-2]) / DT).max(-1)[inner]
+    ea = np.abs(fa[1:-1] - (fp[2:] - 2 * fp[1:-1] + fp[:-2]) / DT**2).max(-1)[inner]
+    assert ev.max() < 1e-9 and ea.max() < 1e-7
+    # the swing starts where and when the foot lifts off: the first swing sample is the
+    # lift-off point at rest; the last two swing steps are flagged as the landing
+    k, f = np.nonzero((c[1:] == 0) & (c[:-1] == 1))
+    assert np.all(fp[k + 1, f] == fp[k, f]) and np.all(fv[k + 1, f] == 0)
+    k, f = np.nonzero((c[:-1] == 0) & (c[1:] == 1))
+    assert np.all(tg.landing[k, f] == 1) and np.all(tg.landing[k - 1, f] == 1) and np.all(tg.landing[k - 2, f] == 0)
+    assert tg.landing.sum() == 2 * len(k) and np.all(tg.landing[c == 1] == 0)
 
 
 @pytest.mark.parametrize("name", ["nominal-trot", "power-trot"])
@@ -232,8 +238,8 @@ def test_raibert_feedback_moves_footholds():
         ks1, td1 = _touchdowns(tg1, st1, foot)
         np.testing.assert_array_equal(ks0, ks1)
         shift = td1 - td0
-        # the touchdown is measured one step before the spline ends, where the foothold's
-        # weight is just below 1: the shift is k·dv to within a fraction of a percent
+        # the touchdown x, y are measured one step before the spline ends, where the
+        # foothold's weight is just below 1: the shift is k·dv to within a fraction of a percent
         np.testing.assert_allclose(shift[:, :2], np.broadcast_to(
             CFG.raibert_gain * np.array(dv[:2]), shift[:, :2].shape), rtol=5e-3, atol=1e-9)
         np.testing.assert_allclose(shift[:, 2], 0.0, atol=1e-12)
@@ -253,7 +259,7 @@ def test_jacobian_wrt_state_matches_central_differences():
     contact, _ = contact_schedule(t, spec, CFG)
     ref = base_reference(t, spec, CFG, BASE0)
     steady = PlannerState(FEET0 + jnp.array([0.9, 0.0, 0.0]), FEET0 + jnp.array([1.1, 0, 0]),
-                          contact, FEET0[:, 2])
+                          contact, FEET0[:, 2], jnp.zeros(4))
     switching = steady._replace(prev_contact=1 - contact)   # every foot changes phase now
     base_pos = ref.pos + jnp.array([0.01, -0.02, 0.005])
     v = ref.vel + jnp.array([0.05, 0.03, -0.01])
@@ -262,11 +268,12 @@ def test_jacobian_wrt_state_matches_central_differences():
     @jax.jit
     def f(state, base_pos, base_vel, feet):
         _, tg = plan(state, t, spec, CFG, base_pos, base_vel, base_pos + HIP_OFFSETS,
-                     feet, BASE0)
+                     feet, BASE0, DT)
         return jnp.concatenate([tg.feet_pos.ravel(), tg.feet_vel.ravel(),
                                 tg.feet_acc.ravel(), tg.base.pos, tg.base.vel])
 
-    def central(state, argnum, eps=1e-6):
+    def central(state, argnum, eps=1e-3):   # the targets are linear in these inputs: no truncation
+        # error, and a larger step keeps the 1/h² of the acceleration target from amplifying round-off
         args = [state, base_pos, v, feet]
         def at(x):
             a = list(args)
@@ -293,12 +300,12 @@ def test_jacobian_wrt_state_matches_central_differences():
         np.testing.assert_allclose(Jb[3 * foot:3 * foot + 3], 0.5 * np.diag([1, 1, 0]),
                                    atol=1e-12)
     assert np.all(Jf == 0)                # no transition: measured feet are not used
-    # at the transitions the measured feet become the stance target (d/dfeet = I) and
-    # the lift-off point (the apex moves by half of it)
+    # at the transitions the measured feet become the stance target in x, y (its z is the
+    # ground) and the lift-off point, where the swing's first sample sits (d/dfeet = I)
     Jf = jac(switching, base_pos, v, feet)[2][:12].reshape(4, 3, 4, 3)
     for foot in range(4):
-        gain = 1.0 if contact[foot] else 0.5
-        np.testing.assert_allclose(Jf[foot, :, foot], gain * np.eye(3), atol=1e-12)
+        gain = np.diag([1.0, 1.0, 0.0]) if contact[foot] else np.eye(3)
+        np.testing.assert_allclose(Jf[foot, :, foot], gain, atol=1e-12)
 
 
 def test_unknown_task_lists_valid_names():

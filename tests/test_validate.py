@@ -205,7 +205,9 @@ def test_guide_keeps_the_parallelogram_branch():
             _check_trot(res, robot)
             flex = q[:, kp[0][0]] + np.pi / 2  # the change point: tibia ⟂ femur, q_K = −π/2
             assert flex.min() < 0 < flex.max()  # it passed through it
-    assert dev[True] < 1e-4  # measured 7e-6 rad
+    # measured 2.9e-4 rad (7e-6 without MuJoCo's no-slip post-solver, which moves the friction forces after
+    # the equalities are solved: ModelTuning.noslip_iterations)
+    assert dev[True] < 1e-3
     # Away from the change point the guide is redundant: before the first swing (t < 0.55 s) the
     # guided and bare runs agree (measured 7e-4 rad, 0.04 N m; at each change-point passage the
     # bare linkage's loops wobble, |q_K + q_P| up to 5e-3 rad, and the torques differ by ≤ 29 N m).

@@ -4,6 +4,7 @@ before any work; anything a user can get wrong raises a LegoptError (one line, e
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from pathlib import Path
 
@@ -19,16 +20,14 @@ def _design(args):
     return load_design(get_robot(args.robot), args.design)
 
 
-def _horizon_warnings(names, steps, gait=None) -> list[str]:
-    from ..control.planner import GaitConfig
-
-    why = tk.horizon_problem(names, steps, gait or GaitConfig())
+def _horizon_warnings(robot, names, steps, gait=None) -> list[str]:
+    why = tk.horizon_problem(names, steps, gait or tk.gait_for(robot))
     return [why] if why else []
 
 
-def _task_rows() -> list[dict]:
+def _task_rows(robot) -> list[dict]:
     return [{"name": t.name, "height_m": t.height, "speed_m_s": t.speed, "gait": t.gait, "weight": t.weight}
-            for t in tk.TABLE_I]
+            for t in tk.for_robot(robot).values()]
 
 
 def info(args, outputs: Outputs) -> dict:
@@ -62,7 +61,9 @@ def info(args, outputs: Outputs) -> dict:
         "params": design.params,
         "bounds": {par.name: [float(a), float(b), par.unit] for par, a, b in zip(robot.parameters, lo, hi)},
         "presets": list(robot.presets),
-        "tasks": _task_rows(),
+        "source": robot.source,
+        "tasks": _task_rows(robot),
+        "gait": dataclasses.asdict(tk.gait_for(robot)),
         "step_s": tk.H,
         "steps_per_task": tk.N,
         "home_qpos": [float(x) for x in rep.q0],
@@ -89,7 +90,7 @@ def simulate(args, outputs: Outputs) -> dict:
     save = outputs.file(args.save, "--save") if args.save else None
     design = _design(args)
     task = tk.task(args.task).name
-    warnings = _horizon_warnings((task,), args.steps)
+    warnings = _horizon_warnings(design.robot, (task,), args.steps)
     res = evaluate(design.robot, design.p, steps=args.steps, tasks=(task,))
     traj = jax.tree_util.tree_map(lambda a: np.asarray(a[0]), res.pop("trajectories"))
     out = {"robot": design.robot.name, "task": task, "steps": args.steps, "params": design.params,
@@ -113,7 +114,7 @@ def evaluate(args, outputs: Outputs) -> dict:
 
     design = _design(args)
     names = tuple(t.name for t in tk.tasks(args.tasks or tk.DEFAULT))
-    warnings = _horizon_warnings(names, args.steps)
+    warnings = _horizon_warnings(design.robot, names, args.steps)
     res = run(design.robot, design.p, steps=args.steps, tasks=names)
     res.pop("trajectories")
     return {**res, "warnings": warnings}
@@ -130,10 +131,11 @@ def gradient(args, outputs: Outputs) -> dict:
     from ..optimize.objective import FD_STEP, ObjectiveSpec, make_objective
 
     design = _design(args)
-    spec = ObjectiveSpec(metric=args.metric, steps=args.steps, tasks=tuple(args.tasks or tk.DEFAULT))
+    spec = ObjectiveSpec(metric=args.metric, steps=args.steps, tasks=tuple(args.tasks or tk.DEFAULT),
+                         gait=tk.gait_for(design.robot))
     obj = make_objective(design.robot, spec, design.p, args.fix)
     x = design.p[[design.robot.names.index(n) for n in obj.free]]
-    warnings = _horizon_warnings(spec.tasks, spec.steps, spec.gait)
+    warnings = _horizon_warnings(design.robot, spec.tasks, spec.steps, spec.gait)
     out = {"robot": design.robot.name, "metric": args.metric, "mode": args.mode, "steps": args.steps,
            "tasks": list(spec.tasks), "fixed": sorted(args.fix)}
     t0 = time.perf_counter()
@@ -189,7 +191,7 @@ def _resume_conflicts(args, cfg) -> list[str]:
     stored = {"--robot": cfg.robot.name, "--metric": cfg.spec.metric, "--steps": cfg.spec.steps,
               "--tasks": tuple(cfg.spec.tasks), "--fix": tuple(sorted(cfg.fixed)),
               "--max-iter": cfg.options.max_iter, "--mode": cfg.options.mode}
-    given = {"--robot": args.robot, "--metric": args.metric, "--steps": args.steps, "--tasks": args.tasks,
+    given = {"--robot": None if args.robot is None else get_robot(args.robot).name, "--metric": args.metric, "--steps": args.steps, "--tasks": args.tasks,
              "--fix": None if args.fix is None else tuple(sorted(args.fix)), "--max-iter": args.max_iter,
              "--mode": args.mode}
     out = [f"{k} {_show(v)} (the run has {_show(stored[k])})" for k, v in given.items()
@@ -225,7 +227,8 @@ def optimize(args, outputs: Outputs) -> dict:
     out = outputs.folder(args.out, "--out")
     robot = get_robot(args.robot or DEFAULT_ROBOT)
     p0, init_name = _initial_design(robot, args.init)
-    spec = ObjectiveSpec(metric=args.metric or "smav", steps=args.steps or tk.N, tasks=tuple(args.tasks or tk.DEFAULT))
+    spec = ObjectiveSpec(metric=args.metric or "smav", steps=args.steps or tk.N, tasks=tuple(args.tasks or tk.DEFAULT),
+                         gait=tk.gait_for(robot))
     options = Options(max_iter=args.max_iter or Options.max_iter, mode=args.mode or Options.mode)
     cfg = RunConfig(robot, p0, spec, tuple(args.fix or ()), options, init_name)
     run.check(cfg)  # refusals first: a refused run prints one line and nothing else
@@ -284,7 +287,7 @@ def validate(args, outputs: Outputs) -> dict:
     design = _design(args)
     names = tuple(tk.TASKS) if args.task == "all" else (tk.task(args.task).name,)
     out = {"robot": design.robot.name, "params": design.params, "steps": steps, "tasks": {},
-           "warnings": _horizon_warnings(names, steps)}
+           "warnings": _horizon_warnings(design.robot, names, steps)}
     for task in names:
         r = run(design.robot, design.p, task, steps=steps, settings=settings)
         out["tasks"][task] = r.to_dict()

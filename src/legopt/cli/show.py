@@ -22,10 +22,12 @@ def info(d: dict):
     print("  parameters (value [lower, upper]):")
     for name, v in d["params"].items():
         lo, hi, unit = d["bounds"][name]
-        print(f"    {name:4s} = {v:8.4f} {unit:3s}  [{lo:g}, {hi:g}]")
+        print(f"    {name:{max(map(len, d['params']))}s} = {v:8.4f} {unit:3s}  [{lo:g}, {hi:g}]")
     if d["presets"]:
         print(f"  presets: {', '.join(d['presets'])}")
-    print(f"  tasks ({d['steps_per_task']} steps of {d['step_s'] * 1e3:g} ms):")
+    g = d["gait"]
+    print(f"  tasks ({d['steps_per_task']} steps of {d['step_s'] * 1e3:g} ms; trot: stride {g['stride_period']:.3f} s, "
+          f"duty {g['duty_factor']:g}, swing height {g['swing_height'] * 1e3:.0f} mm, Raibert gain {g['raibert_gain']:.3f} s):")
     for t in d["tasks"]:
         print(f"    {t['name']:14s} {t['gait']:5s} height {t['height_m']:.2f} m, speed {t['speed_m_s']:.2f} m/s, "
               f"weight {t['weight']:.2f}")

@@ -254,9 +254,10 @@ def swing_trajectory(liftoff, foothold, swing_phase, cfg: GaitConfig):
 
 class PlannerState(NamedTuple):
     liftoff_pos: jax.Array    # (4, 3) measured foot position at the last lift-off
-    stance_pos: jax.Array     # (4, 3) measured foot position at the last touchdown
+    stance_pos: jax.Array     # (4, 3) stance target: measured x, y at the last touchdown, z = ground_z
     prev_contact: jax.Array   # (4,) contact flag of the previous call (1.0 / 0.0)
     ground_z: jax.Array       # (4,) ground height under each foot: its initial z
+    liftoff_phase: jax.Array  # (4,) swing phase at the first swing sample of the last swing
 
 
 class Targets(NamedTuple):
@@ -265,16 +266,18 @@ class Targets(NamedTuple):
     feet_vel: jax.Array       # (4, 3)
     feet_acc: jax.Array       # (4, 3)
     contact: jax.Array        # (4,) 1.0 stance, 0.0 swing
+    landing: jax.Array        # (4,) 1.0 on the last two steps of a swing (touchdown within 2h)
 
 
 def planner_init(feet_pos) -> PlannerState:
     """All feet in stance where they stand; their heights define the (flat) ground."""
     feet_pos = jnp.asarray(feet_pos)
-    return PlannerState(feet_pos, feet_pos, jnp.ones(4, feet_pos.dtype), feet_pos[:, 2])
+    return PlannerState(feet_pos, feet_pos, jnp.ones(4, feet_pos.dtype), feet_pos[:, 2],
+                        jnp.zeros(4, feet_pos.dtype))
 
 
 def plan(state: PlannerState, t, spec: Reference, cfg: GaitConfig, base_pos, base_vel,
-         hip_pos_world, feet_pos, base0):
+         hip_pos_world, feet_pos, base0, h: float):
     """One planner step: ``(new_state, Targets)``.
 
     state: PlannerState from the previous call (or planner_init); t: time, s;
@@ -283,12 +286,22 @@ def plan(state: PlannerState, t, spec: Reference, cfg: GaitConfig, base_pos, bas
     that anchors the open-loop base reference.  base_pos is accepted so the
     interface carries the full measured base state, but the base reference is
     deliberately open loop (a reference re-anchored at the measurement would let
-    tracking errors accumulate unpunished).
+    tracking errors accumulate unpunished).  h: the control step the feet are
+    sampled at.
 
-    Stance feet: target = where the foot touched down (recorded at the swing ->
-    stance transition), zero velocity and acceleration.  Swing feet: the
-    Catmull-Rom swing toward the Raibert foothold, re-evaluated every step from
-    the current measured velocity.
+    Stance feet: target = where the foot touched down in x, y (recorded at the
+    swing -> stance transition) and the ground height in z, zero velocity and
+    acceleration.  Swing feet: the Catmull-Rom swing toward the Raibert foothold,
+    re-evaluated every step from the current measured velocity, and sampled as the
+    integrator samples the foot: the foot leaves its lift-off point at the first
+    swing sample (not between samples), so the spline's phase s is remapped to
+    start there, (s - s0) / (1 - s0) with s0 the phase of that sample; velocity and
+    acceleration targets are the backward and second differences of the samples
+    at t - h, t, t + h (the phase clipped to [0, 1], so the sample after the last
+    swing step is the foothold itself).  Semi-implicit Euler tracks such a sampled
+    reference without the O(h) lead the continuous derivatives give it (measured:
+    the foot ran 4 mm ahead of, below, a descending swing) and lands on the foothold
+    at the touchdown sample.
     """
     del base_pos
     base = base_reference(t, spec, cfg, base0)
@@ -298,16 +311,24 @@ def plan(state: PlannerState, t, spec: Reference, cfg: GaitConfig, base_pos, bas
     lifted = (was_down & ~is_down)[:, None]
     landed = (~was_down & is_down)[:, None]
     liftoff_pos = jnp.where(lifted, feet_pos, state.liftoff_pos)
-    stance_pos = jnp.where(landed, feet_pos, state.stance_pos)
+    # Foothold and stance-target height: the ground under the foot as seen at
+    # planner_init, not a measured z, so a touchdown error can neither be held
+    # through the stance nor ratchet the ground up stride by stride.
+    stance_pos = jnp.where(landed, feet_pos.at[:, 2].set(state.ground_z), state.stance_pos)
+    liftoff_phase = jnp.where(lifted[:, 0], swing_phase, state.liftoff_phase)
 
     time_to_touchdown = (1.0 - swing_phase) * cfg.swing_time
-    # Foothold height: the ground under the foot as seen at planner_init, not the
-    # lift-off z.  The touchdown point is the measured foot one step before the
-    # spline ends, a fraction of a mm above the foothold; chaining footholds through
-    # lift-off heights would let that error ratchet the ground up stride by stride.
     foothold = raibert_foothold(hip_pos_world, base_vel, base.vel, time_to_touchdown,
                                 state.ground_z, cfg)
-    sw_pos, sw_vel, sw_acc = swing_trajectory(liftoff_pos, foothold, swing_phase, cfg)
+
+    def phase_at(dt, in_stance):   # swing phase at t + dt, `in_stance` where the foot is down then
+        c, s = contact_schedule(t + dt, spec, cfg)
+        return jnp.where(c > 0.5, in_stance, s)
+
+    s0 = liftoff_phase[:, None]
+    phases = jnp.stack([phase_at(-h, 0.0), swing_phase, phase_at(h, 1.0)], axis=1)    # (4, 3)
+    x = swing_trajectory(liftoff_pos, foothold, jnp.clip((phases - s0) / (1.0 - s0), 0.0, 1.0), cfg)[0]
+    sw_pos, sw_vel, sw_acc = x[:, 1], (x[:, 1] - x[:, 0]) / h, (x[:, 2] - 2.0 * x[:, 1] + x[:, 0]) / h ** 2
 
     down = is_down[:, None]
     targets = Targets(
@@ -316,5 +337,6 @@ def plan(state: PlannerState, t, spec: Reference, cfg: GaitConfig, base_pos, bas
         feet_vel=jnp.where(down, 0.0, sw_vel),
         feet_acc=jnp.where(down, 0.0, sw_acc),
         contact=contact,
+        landing=(1.0 - contact) * contact_schedule(t + 2.0 * h, spec, cfg)[0],
     )
-    return PlannerState(liftoff_pos, stance_pos, contact, state.ground_z), targets
+    return PlannerState(liftoff_pos, stance_pos, contact, state.ground_z, liftoff_phase), targets

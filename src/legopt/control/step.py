@@ -47,5 +47,5 @@ def control_step(c: Controller, q, u, t, ps: pl.PlannerState):
     D = dyn.dynamics(c.topo, c.geom, q, u)
     R = sp.quat_to_rot(q[3:7])
     hips = q[:3] + c.hips @ R.T
-    ps, tg = pl.plan(ps, t, c.ref, c.gait, q[:3], u[:3], hips, D.feet_pos, c.base0)
+    ps, tg = pl.plan(ps, t, c.ref, c.gait, q[:3], u[:3], hips, D.feet_pos, c.base0, c.h)
     return D, tg, control(c.topo, c.geom, c.wbc, c.h, q, u, D, R, tg), ps

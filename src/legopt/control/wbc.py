@@ -4,7 +4,7 @@ Decision variables z = [u̇, τ, λ_feet, λ_loops] (n_u + n_τ + 3·4 + 2·n_lo
 
 Equalities A z = b (eq. 6):
   * dynamics        M u̇ − Sᵀτ − J_feetᵀλ_feet − J_CKCᵀλ_loops = −h
-  * stance feet     J_i u̇ = −J̇_i u − K_d J_i u − K_p (r_i − r_i^td)   (eq. 2, stabilised)
+  * stance feet     J_i u̇ = −½J̇_i u − (1/h) J_i u − K_p (r_i − r_i^td)   (eq. 2, stabilised in discrete time)
   * swing feet      λ_i = 0
   * closed chains   J_CKC u̇ = −J̇_CKC u − 2α J_CKC u − β² f_CKC  (eq. 4, Baumgarte, gains from h)
 Inequalities G z ≤ l:
@@ -48,12 +48,25 @@ class WBCConfig:
     base_kd_lin: tuple = (10.0, 10.0, 40.0)
     base_kp_ang: tuple = (400.0, 400.0, 100.0)  # roll, pitch, yaw
     base_kd_ang: tuple = (40.0, 40.0, 20.0)
+    # Feet, in discrete time (gains tied to the step h in `assemble`): semi-implicit Euler moves a
+    # foot by h·(J u − ½h·J̇u) + h²·a over a step, a = J u̇ + J̇u, so the PD law a = a_ref +
+    # K_p (r_ref − r) + K_d (v_ref − (J u − ½h·J̇u)), i.e. the row J u̇ = a_ref + K_p (r_ref − r) +
+    # K_d (v_ref − J u) − c J̇u with c = 1 − ½h·K_d, gives the sampled error e_{k+1} − 2e_k + e_{k−1}
+    # = −h²K_p e_k − h K_d (e_k − e_{k−1}) + O(h³) when the planner's v_ref, a_ref are the backward
+    # and second differences of its samples (they are). Swing: soft (critically damped, ω = 30 rad/s),
+    # except in z on the last two swing steps, which are deadbeat (K_p = 1/h², K_d = 1/h, c = ½, the
+    # loops' gains): the foot is put on the spline's last sample, then on the foothold, never below
+    # the ground (measured before: stance feet touched down up to 1.5 mm above it, swing feet
+    # dipped up to 2–7 mm below it at a power trot).
     swing_kp: float = 900.0
     swing_kd: float = 60.0
-    # Contact-foot position tracking, enforced in the stance rows: stiff enough to stop a
-    # foot that lands with some speed within ~1 mm (h·K_d = 0.66 < 2 keeps Euler stable).
-    stance_kp: float = 1600.0
-    stance_kd: float = 80.0
+    # Contact feet, enforced in the stance rows: K_d = 1/h with c = ½ absorbs a landing foot's speed
+    # in the step after touchdown and leaves no O(h²) drift (c = 1 let a power-trot stance foot
+    # drift 0.3 mm); the position error then decays as (1 − h²K_p)^k = e^(−t/τ), K_p = 1/(h τ).
+    # τ = 75 ms, several times the ground's own contact time constant in MuJoCo (20 ms): a
+    # deadbeat K_p = 1/h² pulls a foot sunk into soft ground back up within a step, and it
+    # bounces off (MuJoCo, Dog V2 NOMINAL TROT: fell at 2.19 s, measured).
+    stance_time_constant: float = 0.075
     w_base_lin: float = 1.0
     w_base_ang: float = 1.0
     w_swing: float = 1.0
@@ -109,9 +122,12 @@ def assemble(topo: Topology, geom: Geometry, cfg: WBCConfig, h: float, q, u, D: 
     omega_w = base_R @ u[3:6]
     a_ang_w = jnp.asarray(cfg.base_kp_ang) * _orientation_error(base_R) + jnp.asarray(cfg.base_kd_ang) * (bt.omega - omega_w) + bt.domega
     swing = (1.0 - c_flag)[:, None]
-    a_feet = tg.feet_acc + cfg.swing_kp * (tg.feet_pos - D.feet_pos) + cfg.swing_kd * (tg.feet_vel - D.feet_vel)
+    land = jnp.zeros((4, 3)).at[:, 2].set(tg.landing) > 0.5  # z of a foot on its last two swing steps
+    kp = jnp.where(land, 1.0 / h**2, cfg.swing_kp)
+    kd = jnp.where(land, 1.0 / h, cfg.swing_kd)
+    a_feet = tg.feet_acc + kp * (tg.feet_pos - D.feet_pos) + kd * (tg.feet_vel - D.feet_vel)
     J_sw = (swing[:, :, None] * D.J_feet).reshape(12, nv)
-    b_sw = (swing * (a_feet - D.Jdu_feet)).reshape(12)
+    b_sw = (swing * (a_feet - jnp.where(land, 0.5, 1.0 - 0.5 * h * cfg.swing_kd) * D.Jdu_feet)).reshape(12)
     Q_base = jnp.zeros((6, 6)).at[:3, :3].set(cfg.w_base_lin * jnp.eye(3)).at[3:, 3:].set(cfg.w_base_ang * base_R.T @ base_R)
     # u̇[3:6] is the body-frame angular acceleration: R u̇ = ω̇_world
     c_base = -jnp.concatenate([cfg.w_base_lin * a_lin, cfg.w_base_ang * base_R.T @ a_ang_w])
@@ -127,7 +143,7 @@ def assemble(topo: Topology, geom: Geometry, cfg: WBCConfig, h: float, q, u, D: 
     contact_rows = stance * jnp.concatenate([J_feet, jnp.zeros((12, n - nv))], axis=1) + (1.0 - stance) * jnp.zeros(
         (12, n)
     ).at[:, iff].set(jnp.eye(12))
-    w_feet = -D.Jdu_feet - cfg.stance_kd * D.feet_vel - cfg.stance_kp * (D.feet_pos - tg.feet_pos)
+    w_feet = -0.5 * D.Jdu_feet - D.feet_vel / h - (D.feet_pos - tg.feet_pos) / (h * cfg.stance_time_constant)
     contact_rhs = jnp.repeat(c_flag, 3) * w_feet.reshape(12)
     loop_rows = jnp.concatenate([J_ckc, jnp.zeros((nl, n - nv))], axis=1)
     A = jnp.concatenate([dyn_rows, contact_rows, loop_rows])

@@ -45,6 +45,9 @@ class Robot:
     # (topology, body positions (nb, 3), site positions (ns, 3)) -> {loop name: branch sign}: which
     # assembly mode each closed chain is in, so the stance solve can refuse a silent switch
     assembly_modes: Callable | None = None
+    # the robot's own task heights and speeds, {task: {"height": m, "speed": m/s}} (sim/tasks.py scales the rest)
+    task_overrides: Mapping[str, Mapping[str, float]] = field(default_factory=dict)
+    source: str | None = None  # the robot file it was read from (None: built in)
 
     @property
     def names(self) -> tuple[str, ...]:

@@ -14,7 +14,7 @@ import jax.numpy as jnp
 import numpy as np
 
 from ..errors import InfeasibleDesignError
-from ..model.tree import PITCH_AXIS, ROLL_AXIS, TINY_INERTIA, TINY_MASS, Geometry, Loop, Topology
+from ..model.tree import PITCH_AXIS, ROLL_AXIS, TINY_INERTIA, TINY_MASS, Geometry, Loop, Topology, combine
 
 LEGS = ("FL", "FR", "HL", "HR")
 BASE_MASS = 12.0
@@ -59,17 +59,6 @@ def rod(mass, length, radius=ROD_RADIUS):
 
 def point_mass(mass, pos):
     return mass, jnp.asarray(pos, dtype=float), jnp.zeros((3, 3))
-
-
-def combine(*parts):
-    """One rigid body from several (mass, com, inertia-about-com) parts (parallel-axis theorem)."""
-    m = sum(p[0] for p in parts)
-    c = sum(p[0] * p[1] for p in parts) / m
-    inertia = jnp.zeros((3, 3))
-    for mi, ci, Ii in parts:
-        d = ci - c
-        inertia = inertia + Ii + mi * (jnp.dot(d, d) * jnp.eye(3) - jnp.outer(d, d))
-    return m, c, inertia
 
 
 def haa_body(leg: str) -> BodyGeom:

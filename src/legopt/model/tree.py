@@ -181,3 +181,14 @@ def site_positions_local(geom: Geometry):
 
 def total_mass(geom: Geometry):
     return jnp.sum(geom.mass)
+
+
+def combine(*parts):
+    """One rigid body from several (mass, com, inertia-about-com) parts (parallel-axis theorem)."""
+    m = sum(p[0] for p in parts)
+    c = sum(p[0] * p[1] for p in parts) / m
+    inertia = jnp.zeros((3, 3))
+    for mi, ci, Ii in parts:
+        d = ci - c
+        inertia = inertia + Ii + mi * (jnp.dot(d, d) * jnp.eye(3) - jnp.outer(d, d))
+    return m, c, inertia

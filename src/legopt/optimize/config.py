@@ -8,7 +8,9 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import os
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
@@ -62,12 +64,16 @@ class RunConfig:
     init_name: str | None = None  # the preset or design file it started from
 
 
-def run_config(run: RunConfig) -> dict:
-    """The JSON of a run's config.json."""
+def run_config(run: RunConfig, folder=None) -> dict:
+    """The JSON of a run's config.json (in `folder`: a robot file is named relative to it, so that the
+    run folder and the robot file can move together, e.g. into a clone)."""
     spec_d = dataclasses.asdict(run.spec)
+    robot = {"robot": run.robot.name}
+    if run.robot.source is not None:
+        robot["robot_file"] = os.path.relpath(run.robot.source, folder if folder is not None else os.getcwd())
     return {
         "legopt_version": __version__,
-        "robot": run.robot.name,
+        **robot,
         "init": {"name": run.init_name, "params": {n: float(v) for n, v in zip(run.robot.names, run.p0)}},
         "fixed": sorted(run.fixed),
         "spec": {k: (list(v) if isinstance(v, tuple) else v) for k, v in spec_d.items()},
@@ -90,15 +96,17 @@ def _from_dict(cls, d, where: str):
 
 def _legacy_wbc(wbc: dict, robot: Robot, where: str) -> dict:
     """Keys of spec.wbc that earlier versions wrote and that are now derived: accepted only where
-    they equal what is derived now (the Baumgarte gains from h, the torque bound from the robot)."""
+    they equal what those versions used by default (the Baumgarte gains from h, the torque bound
+    from the robot; the stance gains 1600 / 80, replaced by the discrete-time law of WBCConfig —
+    such a run's figures move with it: docs/results.md)."""
     wbc = dict(wbc)
-    derived = {"loop_alpha": 0.5 / H, "loop_beta": 1.0 / H}
+    derived = {"loop_alpha": 0.5 / H, "loop_beta": 1.0 / H, "stance_kp": 1600.0, "stance_kd": 80.0}
     for key, value in derived.items():
         if key in wbc:
             v = wbc.pop(key)
             if not isinstance(v, (int, float)) or abs(v - value) > 1e-12 * value:
-                raise RunError(f"{where}: spec.wbc.{key} = {v!r} differs from the gain derived from h = {H} s "
-                               f"({value:.12g}); this version ties the loop gains to the step")
+                raise RunError(f"{where}: spec.wbc.{key} = {v!r} differs from the value {value:.12g} of the "
+                               f"versions that wrote it; this version derives the gain from the step h = {H} s")
     if "tau_max" in wbc:
         v = wbc.pop("tau_max")
         if any(v != t for t in robot.topology.torque_limits):
@@ -111,7 +119,7 @@ def load_config(cfg: dict, where: str = "config.json") -> RunConfig:
     """The RunConfig of a config.json's content, every key checked."""
     if not isinstance(cfg, dict):
         raise RunError(f"{where}: expected a JSON object")
-    known = {"format", "legopt_version", "robot", "init", "fixed", "spec", "options"}
+    known = {"format", "legopt_version", "robot", "robot_file", "init", "fixed", "spec", "options"}
     unknown = sorted(set(cfg) - known)
     if unknown:
         raise RunError(f"{where}: unknown key(s) {', '.join(unknown)}; valid: {', '.join(sorted(known))}")
@@ -119,14 +127,21 @@ def load_config(cfg: dict, where: str = "config.json") -> RunConfig:
     if missing:
         raise RunError(f"{where}: missing key(s) {', '.join(missing)}")
     try:
-        robot = get_robot(cfg["robot"])
+        if "robot_file" in cfg:
+            robot = get_robot(str(Path(where).parent / cfg["robot_file"]))
+            if robot.name != cfg["robot"]:
+                raise RunError(f"{where}: its robot file {cfg['robot_file']} now describes {robot.name!r}, "
+                               f"not {cfg['robot']!r}")
+        else:
+            robot = get_robot(cfg["robot"])
         init = cfg["init"] if isinstance(cfg["init"], dict) else {}
         p0 = robot.vector(init.get("params", {}))
     except LegoptError as e:
         raise RunError(f"{where}: {e}") from None
     spec_d = dict(cfg["spec"]) if isinstance(cfg["spec"], dict) else {}
     wbc = _from_dict(WBCConfig, _legacy_wbc(spec_d.pop("wbc", {}), robot, where), f"{where}: spec.wbc")
-    gait = _from_dict(GaitConfig, spec_d.pop("gait", {}), f"{where}: spec.gait")
+    gait = spec_d.pop("gait", {})
+    gait = None if gait is None else _from_dict(GaitConfig, gait, f"{where}: spec.gait")
     spec = _from_dict(ObjectiveSpec, {**spec_d, "wbc": wbc, "gait": gait}, f"{where}: spec")
     options_d = dict(cfg.get("options", {}))
     options_d.setdefault("refused_step", None)  # folders written before the option existed

@@ -62,7 +62,7 @@ class ObjectiveSpec:
     barrier_weight: float = 1.0  # μ, relative to the metric's scale (metrics.Metric.scale)
     barrier_delta: float = 1e-3  # relaxation width δ of the log-barrier, in units of 1/κ
     wbc: WBCConfig = field(default_factory=WBCConfig)
-    gait: pl.GaitConfig = field(default_factory=pl.GaitConfig)
+    gait: pl.GaitConfig | None = None  # None: the robot's (sim.tasks.gait_for: Table I's at the dogs' scale)
 
     def __post_init__(self):
         mt.metric(self.metric)
@@ -85,9 +85,10 @@ def design_losses(robot: Robot, spec: ObjectiveSpec, p, guess, s0: bool = True):
     showing that eq. 9 matters.
     """
     topo = robot.topology
+    gait = tk.gait_for(robot) if spec.gait is None else spec.gait
     x0 = None if s0 else jax.lax.stop_gradient(initial_state(robot, p, guess)[0])
-    sim = lambda ref: simulate(robot, p, guess, ref, spec.steps, spec.wbc, spec.gait, x0=x0)  # noqa: E731
-    trajs = jax.vmap(sim)(tk.reference(spec.tasks))
+    sim = lambda ref: simulate(robot, p, guess, ref, spec.steps, spec.wbc, gait, x0=x0)  # noqa: E731
+    trajs = jax.vmap(sim)(tk.reference(spec.tasks, robot))
     w = jnp.array(tk.weights(spec.tasks))
     w = w / jnp.sum(w)
     names = tuple(mt.METRICS)

@@ -15,7 +15,7 @@ import numpy as np
 from ..errors import LegoptError
 from ..export import export_design
 from ..sim.initial_state import solve_initial_state
-from ..sim.tasks import horizon_problem
+from ..sim.tasks import gait_for, horizon_problem
 from .config import RunConfig, load_config, run_config
 from .journal import Journal
 from .lbfgs import _iteration_record, _print_iteration, _projected_inf, _summary, run
@@ -32,7 +32,7 @@ def check(cfg: RunConfig, objective=None):
     set, the horizon, a linkage that cannot close. Returns the objective."""
     cfg.robot.check_bounds(cfg.p0)
     obj = objective if objective is not None else make_objective(cfg.robot, cfg.spec, cfg.p0, cfg.fixed)
-    why = horizon_problem(cfg.spec.tasks, cfg.spec.steps, cfg.spec.gait)
+    why = horizon_problem(cfg.spec.tasks, cfg.spec.steps, cfg.spec.gait or gait_for(cfg.robot))
     if why:
         raise OptimizationError(f"{why}; optimize over more steps, or over --tasks stand")
     solve_initial_state(cfg.robot, cfg.p0)
@@ -101,7 +101,7 @@ def start(out, cfg: RunConfig, progress=print, objective=None) -> dict:
     `--resume` continues it.
     """
     objective = check(cfg, objective)
-    store = RunStore.create(out, run_config(cfg))
+    store = RunStore.create(out, run_config(cfg, out))
     try:
         return optimize(store, progress, objective)
     except BaseException as e:

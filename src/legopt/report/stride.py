@@ -18,12 +18,13 @@ from ..validate.loop import ValidationResult
 from ..validate.model import ValidationError
 
 
-def stride_integrands(result: ValidationResult, gait: GaitConfig = GaitConfig()) -> dict:
+def stride_integrands(result: ValidationResult, gait: GaitConfig | None = None) -> dict:
     """Per-step integrands of every metric over the last whole stride after the velocity ramp.
 
     Each metric is the time mean of its integrand (metrics.integrands). phase runs 0…1 over the
     stride, whose start is on the gait's grid (settle_time + n·stride_period), so designs line up.
     """
+    gait = result.gait if gait is None else gait
     tr = result.traces
     t = tr.t
     first = gait.settle_time + gait.ramp_time  # trotting at the full speed from here on
@@ -43,7 +44,7 @@ def stride_integrands(result: ValidationResult, gait: GaitConfig = GaitConfig())
 
 
 def stride_plot(results_by_label: Mapping[str, ValidationResult], out_png,
-                gait: GaitConfig = GaitConfig()) -> tuple[Path, Path]:
+                gait: GaitConfig | None = None) -> tuple[Path, Path]:
     """SMAV (log y), PQ, PZR integrands over one NOMINAL TROT stride, one line per design; PNG plus
     a CSV beside it (label, phase, t, smav, pq, pzr)."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg

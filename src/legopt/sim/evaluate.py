@@ -20,13 +20,15 @@ from .tracking import tracking
 
 
 def evaluate(robot: Robot, p, steps: int = tk.N, tasks=tk.DEFAULT, wbc: WBCConfig = WBCConfig(),
-             gait: pl.GaitConfig = pl.GaitConfig(), h: float = tk.H) -> dict:
-    """Metrics and tracking figures of design p on `tasks` (all vmapped in one compiled rollout)."""
+             gait: pl.GaitConfig | None = None, h: float = tk.H) -> dict:
+    """Metrics and tracking figures of design p on `tasks` (all vmapped in one compiled rollout), at the
+    robot's scale (sim/tasks.py; `gait` None: the robot's)."""
     p = np.asarray(p, dtype=float)
     tasks = tuple(tasks)
+    gait = tk.gait_for(robot) if gait is None else gait
     solve_initial_state(robot, p)  # raises InfeasibleDesignError before any simulation
     guess = jnp.asarray(robot.initial_guess(p))
-    trajs = rollouts(robot, jnp.asarray(p), guess, tk.reference(tasks), steps, wbc, gait, h)
+    trajs = rollouts(robot, jnp.asarray(p), guess, tk.reference(tasks, robot), steps, wbc, gait, h)
     topo = robot.topology
     mass = float(total_mass(robot.build(p)))
     per_task = {}
@@ -39,7 +41,7 @@ def evaluate(robot: Robot, p, steps: int = tk.N, tasks=tk.DEFAULT, wbc: WBCConfi
         if m["cost_of_transport"] is None:
             m["cost_of_transport_reason"] = f"the base moved {dist * 1e3:.1f} mm forward: no transport to divide by"
         m["peak_torque_Nm"] = float(mt.peak_torque(tr.tau))
-        figures = tracking(tr, name, gait, wbc.mu, h)
+        figures = tracking(tr, tk.task(name, robot), gait, wbc.mu, h, tk.task("nominal-trot", robot).speed)
         figures["qp_iterations_mean"] = float(np.asarray(tr.qp_iterations).mean())
         figures["qp_iterations_max"] = int(np.asarray(tr.qp_iterations).max())
         per_task[name] = {"metrics": m, "tracking": figures}

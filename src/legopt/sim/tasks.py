@@ -1,14 +1,19 @@
 """The tasks a design is judged on (paper Table I) and the time grid they run on.
 
 A task is a name, a base height, a forward speed, a gait and a weight in the objective. Every
-task runs N steps of h = 8.3 ms (paper §V-A); `Task.reference` is what the planner tracks.
-A new task goes here (or, later, in a task file); nothing else in legopt lists tasks.
+task runs N steps of h = 8.3 ms (paper §V-A); `reference` turns tasks into what the planner
+tracks. A new task goes here; nothing else in legopt lists tasks.
+
+Table I is for the paper's dog (standing at 0.48 m). Another robot runs the same tasks at its
+own scale (`for_robot`): heights scale with its stance height, speeds and times like a
+Froude-similar animal (speed ∝ √length, stride period ∝ √length, swing height ∝ length,
+the Raibert gain, a time, ∝ √length), and a robot file may set its own heights and speeds.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import jax.numpy as jnp
 import numpy as np
@@ -52,28 +57,59 @@ TABLE_I = (
 )
 TASKS = {t.name: t for t in TABLE_I}
 DEFAULT = tuple(TASKS)  # the objective's task set: all four of Table I
+REFERENCE_HEIGHT = 0.48  # m: the stance height Table I was made for
 
 
-def task(name: str) -> Task:
-    """The task called `name`; a ConfigError lists the valid names otherwise."""
+def _scale(robot) -> float:
+    return 1.0 if robot is None else robot.nominal_height / REFERENCE_HEIGHT
+
+
+def for_robot(robot=None) -> dict[str, Task]:
+    """Table I at the robot's scale (module doc), with the robot file's own heights and speeds."""
+    if robot is None:
+        return TASKS
+    k = _scale(robot)
+    unknown = sorted(set(robot.task_overrides) - set(TASKS))
+    if unknown:
+        raise ConfigError(f"robot {robot.name}: unknown task(s) {', '.join(unknown)} in its [tasks]; "
+                          f"valid: {', '.join(TASKS)}")
+    out = {}
+    for t in TABLE_I:
+        o = robot.task_overrides.get(t.name, {})
+        out[t.name] = replace(t, height=o.get("height", t.height * k), speed=o.get("speed", t.speed * math.sqrt(k)))
+    return out
+
+
+def gait_for(robot=None, gait: GaitConfig = GaitConfig()) -> GaitConfig:
+    """The gait at the robot's scale (module doc); the dogs of Table I keep `gait` as it is."""
+    k = _scale(robot)
+    if k == 1.0:
+        return gait
+    r = math.sqrt(k)
+    return replace(gait, stride_period=gait.stride_period * r, swing_height=gait.swing_height * k,
+                   raibert_gain=gait.raibert_gain * r)
+
+
+def task(name: str, robot=None) -> Task:
+    """The task called `name` (at the robot's scale); a ConfigError lists the valid names otherwise."""
     try:
-        return TASKS[name]
+        return for_robot(robot)[name]
     except (KeyError, TypeError):
         raise ConfigError(f"unknown task {name!r}; valid tasks: {', '.join(TASKS)}") from None
 
 
-def tasks(names) -> tuple[Task, ...]:
-    """Tasks by name, checked (an empty list is refused)."""
-    out = tuple(task(n) for n in names)
+def tasks(names, robot=None) -> tuple[Task, ...]:
+    """Tasks by name (at the robot's scale), checked (an empty list is refused)."""
+    out = tuple(task(n, robot) for n in names)
     if not out:
         raise ConfigError(f"no task given; valid tasks: {', '.join(TASKS)}")
     return out
 
 
-def reference(names) -> Reference:
-    """The planner's Reference of one task name (scalars) or a sequence of names (stacked)."""
+def reference(names, robot=None) -> Reference:
+    """The planner's Reference of one task name (scalars) or a sequence of names (stacked), at the robot's scale."""
     single = isinstance(names, str)
-    ts = (task(names),) if single else tasks(names)
+    ts = (task(names, robot),) if single else tasks(names, robot)
     arr = lambda xs: jnp.asarray(xs[0] if single else xs, dtype=float)  # noqa: E731
     return Reference(arr([t.height for t in ts]), arr([t.speed for t in ts]), arr([float(t.trot) for t in ts]))
 

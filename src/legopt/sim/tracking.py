@@ -3,7 +3,8 @@
 
     t, q, tau, lam, contact, base_ref, feet_pos, loop_residual, loop_cond, qp_primal, qp_dual
 
-(per control step; q in MuJoCo's qpos convention, lam the controller's contact forces).
+(per control step; q in MuJoCo's qpos convention, lam the controller's contact forces, feet_pos
+the foot sites — sphere centres — whose heights at the first step are the ground's).
 """
 
 from __future__ import annotations
@@ -12,7 +13,7 @@ import numpy as np
 
 from ..control.planner import GaitConfig
 from ..control.qp import converged
-from .tasks import H, task
+from .tasks import H, Task
 
 SETTLE_CHECK = 0.5  # tracking figures count from this time on, s
 
@@ -69,7 +70,7 @@ def roll_pitch_deg(q):
     return np.degrees(np.stack([np.arctan2(r21, r22), np.arcsin(np.clip(-r20, -1.0, 1.0))], axis=-1))
 
 
-def tracking(rec, task_name: str, gait: GaitConfig, mu: float, h: float = H) -> dict:
+def tracking(rec, spec: Task, gait: GaitConfig, mu: float, h: float = H, nominal_speed: float = 0.4) -> dict:
     """The figures of one task's record (see the module doc for the fields it reads)."""
     q, tau, lam = (np.asarray(a) for a in (rec.q, rec.tau, rec.lam))
     n = len(q)
@@ -79,8 +80,13 @@ def tracking(rec, task_name: str, gait: GaitConfig, mu: float, h: float = H) -> 
     c = np.asarray(rec.contact)[..., None] > 0.5
     fric = np.maximum(np.abs(lam[..., :2]) - mu * lam[..., 2:3], 0.0).max(axis=-1)
     fric = np.where(c[..., 0], np.maximum(fric, -lam[..., 2]), 0.0)
+    feet_z = np.asarray(rec.feet_pos)[..., 2]
+    above = feet_z - feet_z[0]  # height of each foot above the ground it stood on
     figures = {
         "finite": bool(np.isfinite(q).all() and np.isfinite(tau).all()),
+        # a stance foot off the ground, and a swing foot below it
+        "stance_height_error_max_m": float(np.abs(np.where(c[..., 0], above, 0.0)).max()),
+        "swing_penetration_max_m": float(np.maximum(np.where(c[..., 0], 0.0, -above), 0.0).max()),
         "height_error_max_m": float(np.abs(q[k0:, 2] - np.asarray(rec.base_ref[k0:, 2])).max()),
         "roll_pitch_max_deg": float(np.abs(roll_pitch_deg(q)).max()),
         "stance_drift_max_m": stance_drift(rec),
@@ -92,12 +98,11 @@ def tracking(rec, task_name: str, gait: GaitConfig, mu: float, h: float = H) -> 
         "qp_primal_residual_max": float(np.nanmax(np.asarray(rec.qp_primal))),
         "qp_failure": qp_failure(rec),
     }
-    spec = task(task_name)
     strides = stride_speeds(rec, gait, h) if spec.trot else []
     if strides:  # whole strides only: a short run may hold none
-        # tolerance: 10 % of the target speed; trotting in place gets 10 % of the nominal 0.4 m/s
+        # tolerance: 10 % of the target speed; trotting in place gets 10 % of the nominal trot's speed
         figures["stride_speed_m_s"] = [round(v, 4) for v, _, _ in strides]
         figures["stride_speed_ref_m_s"] = [round(v, 4) for _, v, _ in strides]
         figures["stride_speed_error_max_m_s"] = float(max(abs(v - vr) for v, vr, _ in strides))
-        figures["stride_speed_tolerance_m_s"] = 0.1 * max(spec.speed, 0.4)
+        figures["stride_speed_tolerance_m_s"] = 0.1 * max(spec.speed, nominal_speed)
     return figures

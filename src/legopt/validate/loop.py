@@ -37,7 +37,7 @@ from __future__ import annotations
 import json
 import math
 import time
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field, fields, replace
 from functools import partial
 from pathlib import Path
 from typing import Callable, NamedTuple
@@ -84,7 +84,7 @@ class Settings:
     tuning: ModelTuning = ModelTuning()
     fall: FallCriteria = FallCriteria()
     wbc: WBCConfig = WBCConfig()
-    gait: GaitConfig = GaitConfig()
+    gait: GaitConfig | None = None  # None: the robot's (sim.tasks.gait_for)
     # the controller sees the measured state mapped onto closed loops (`model.loops.consistent_state`);
     # recorded traces and metrics are MuJoCo's own q, u either way. Off by default: with stiff connects
     # (ModelTuning) it changed no outcome measured (V3 presets, 4.2 s), and the raw measured state is
@@ -133,9 +133,10 @@ class ValidationResult:
     tau_limit: np.ndarray = field(repr=False, default=None)  # per τ entry, from the MJCF
     foot_radius: float = 0.0
     actuated_dofs: tuple[int, ...] = ()  # velocity index of each τ entry
+    gait: GaitConfig = GaitConfig()  # the gait the planner ran (its stride grid places Fig. 6's stride)
 
     def to_dict(self) -> dict:
-        skip = ("traces", "tau_limit", "actuated_dofs")
+        skip = ("traces", "tau_limit", "actuated_dofs", "gait")
         return {f.name: getattr(self, f.name) for f in fields(self) if f.name not in skip}
 
 
@@ -197,11 +198,11 @@ def validate(robot: Robot, p, task: str = "nominal-trot", steps: int | None = No
     """
     wall0 = time.perf_counter()
     try:
-        spec = tk.task(task)
+        tk.task(task, robot)
     except ValueError as e:
         raise ValidationError(str(e)) from None
     steps = horizon(steps, duration)
-    s = settings
+    s = settings if settings.gait is not None else replace(settings, gait=tk.gait_for(robot))
     if not (isinstance(s.dt, (int, float)) and 0.0 < s.dt <= tk.H):
         raise ValidationError(f"time step dt = {s.dt} s must lie in (0, {tk.H}] s")
     p = np.asarray(p, dtype=float)
@@ -220,7 +221,7 @@ def validate(robot: Robot, p, task: str = "nominal-trot", steps: int | None = No
     assert set(foot_index) == set(foot_geoms(m)), "every foot site has its collision sphere"
     cs = connect_sites(m)
 
-    ctrl = controller(topo, robot.build(jnp.asarray(p)), s.wbc, s.gait, tk.H, tk.reference(task),
+    ctrl = controller(topo, robot.build(jnp.asarray(p)), s.wbc, s.gait, tk.H, tk.reference(task, robot),
                       jnp.asarray(d.qpos[:3].copy()))
     ps = pl.planner_init(jnp.asarray(d.site_xpos[foot_site].copy()))
     warn0 = warnings(d)
@@ -268,9 +269,9 @@ def validate(robot: Robot, p, task: str = "nominal-trot", steps: int | None = No
     return ValidationResult(
         robot=robot.name, params=dict(zip(robot.names, map(float, p))), task=task, dt=s.dt, integrator=s.integrator,
         duration=steps * tk.H, simulated=len(rows) * tk.H, fell=fell, fall_time=fall_time, cause=cause,
-        metrics=metrics, tracking=_tracking(traces, task, s, tau_lim, topo.foot_radius),
+        metrics=metrics, tracking=_tracking(traces, robot, task, s, tau_lim, topo.foot_radius),
         wall_time_s=time.perf_counter() - wall0, traces=traces, tau_limit=tau_lim, foot_radius=topo.foot_radius,
-        actuated_dofs=topo.actuated_dofs,
+        actuated_dofs=topo.actuated_dofs, gait=s.gait,
     )
 
 
@@ -329,12 +330,12 @@ def _metrics(tr: Trace, actuated_dofs) -> dict:
     return {k: float(v) for k, v in mt.all_metrics(jnp.asarray(tr.u), jnp.asarray(tr.tau), actuated_dofs).items()}
 
 
-def _tracking(tr: Trace, task: str, s: Settings, tau_lim, foot_radius: float) -> dict:
+def _tracking(tr: Trace, robot: Robot, task: str, s: Settings, tau_lim, foot_radius: float) -> dict:
     """The shared tracking figures (sim.tracking) and MuJoCo's own: saturation, measured swing
     forces, QP failures, the time offset, how deep the feet sink."""
     if len(tr.t) == 0:
         return {}
-    out = tracking(tr, task, s.gait, s.wbc.mu)
+    out = tracking(tr, tk.task(task, robot), s.gait, s.wbc.mu, tk.H, tk.task("nominal-trot", robot).speed)
     bad = ~converged(tr.qp_primal, tr.qp_dual)
     stance = tr.contact > 0.5
     out.update({

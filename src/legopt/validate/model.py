@@ -45,6 +45,11 @@ class ModelTuning:
     as tendon equalities) act. Off, the Table II initial V3 designs leave the parallelogram
     branch at their pantograph's change point and fall (measured; see validate/loop.py) — kept
     as a switch to show exactly that.
+    noslip_iterations: MuJoCo's no-slip post-solver on the friction forces. Its soft friction
+    otherwise lets a loaded foot creep at any tangential force, however far inside the cone:
+    standing, the Go2's feet (whose controller squeezes the ground to spare its hip motors)
+    splayed by 70 mm in 4.2 s and the base sank 19 mm; with 10 iterations 0.8 mm and 0.03 mm
+    (measured). Real feet stick inside the friction cone; so do these.
     """
 
     eq_solimp: tuple | None = (0.9999, 0.9999, 0.001, 0.5, 2.0)
@@ -53,6 +58,7 @@ class ModelTuning:
     foot_solimp: tuple | None = None
     friction: float | None = None
     guides: bool = True
+    noslip_iterations: int = 10
 
 
 def load_model(xml: str, dt: float, integrator: str, tuning: ModelTuning = ModelTuning()) -> mujoco.MjModel:
@@ -75,6 +81,7 @@ def load_model(xml: str, dt: float, integrator: str, tuning: ModelTuning = Model
         m.eq_solimp[:] = tuning.eq_solimp
     if not tuning.guides:
         m.eq_active0[m.eq_type == mujoco.mjtEq.mjEQ_TENDON] = 0
+    m.opt.noslip_iterations = tuning.noslip_iterations
     return m
 
 
