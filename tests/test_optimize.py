@@ -252,3 +252,23 @@ def test_restart_from_a_better_discarded_trial_point(tmp_path):
     assert res["restarts"] >= 1 and res["final"]["params"]["p1"] == pytest.approx(0.17, abs=1e-4)
     its = RunStore(tmp_path / "run").iterations()
     assert all(b["L"] <= a["L"] for a, b in zip(its, its[1:])) and len(its) == res["iterations"] + 1
+
+
+class Opens(Bowl):
+    """Its chains open (as at a dead point the controller does not carry a linkage through) for p1 < 0.15."""
+
+    def value_and_grad(self, x, mode):
+        L, aux, g = super().value_and_grad(x, mode)
+        return L, {**aux, "loop_residual_max": 2e-2 if float(x[0]) < 0.15 else 1e-9,
+                   "stance_height_error_max": 0.0}, g
+
+
+def test_rollouts_the_controller_did_not_carry_out_are_refused(tmp_path):
+    res = run.start(tmp_path / "run", config(), progress=quiet, objective=Opens(optimum=0.10))
+    evals = RunStore.open(tmp_path / "run").evaluations()
+    opened = [e for e in evals if e["status"] == "rejected" and "closed chain opened by 20 mm" in e.get("reason", "")]
+    assert opened and res["success"] and res["final"]["params"]["p1"] == pytest.approx(0.15, abs=1e-4)
+    # folders written before the option existed do not check it (they reproduce as they ran)
+    old = run.start(tmp_path / "old", config(options=Options(max_loop_gap=None)), progress=quiet,
+                    objective=Opens(optimum=0.10))
+    assert old["final"]["params"]["p1"] < 0.15

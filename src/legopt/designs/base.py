@@ -48,6 +48,7 @@ class Robot:
     # the robot's own task heights and speeds, {task: {"height": m, "speed": m/s}} (sim/tasks.py scales the rest)
     task_overrides: Mapping[str, Mapping[str, float]] = field(default_factory=dict)
     source: str | None = None  # the robot file it was read from (None: built in)
+    urdf: Callable | None = None  # p -> the robot's URDF with the design's changes (robots read from a URDF)
 
     @property
     def names(self) -> tuple[str, ...]:

@@ -36,6 +36,13 @@ class Options:
     # where the line search goes after a refused trial point, as a fraction of its step (journal.py);
     # None: the value f(z0) + 1 and a zero gradient, as in run folders written before this option
     refused_step: float | None = 0.2
+    # a rollout the controller did not carry out is a refused point: a closed chain open by more than
+    # max_loop_gap (m; the chains stay closed to ~1e-8 m otherwise), a stance foot more than
+    # max_stance_error (m) off the ground. Measured: a design whose upper five-bar passes its dead
+    # point at the end of a power-trot stance opened it by 2 cm and lifted the foot 13 mm, while its
+    # QP still converged. None: not checked (run folders written before these options).
+    max_loop_gap: float | None = 1e-4
+    max_stance_error: float | None = 1e-4
     mode: str = "reverse"  # gradient mode (the adjoint: one backward sweep for any n_p)
 
     def __post_init__(self):
@@ -144,7 +151,8 @@ def load_config(cfg: dict, where: str = "config.json") -> RunConfig:
     gait = None if gait is None else _from_dict(GaitConfig, gait, f"{where}: spec.gait")
     spec = _from_dict(ObjectiveSpec, {**spec_d, "wbc": wbc, "gait": gait}, f"{where}: spec")
     options_d = dict(cfg.get("options", {}))
-    options_d.setdefault("refused_step", None)  # folders written before the option existed
+    for key in ("refused_step", "max_loop_gap", "max_stance_error"):  # folders written before these options existed
+        options_d.setdefault(key, None)
     options = _from_dict(Options, options_d, f"{where}: options")
     fixed = tuple(cfg.get("fixed", ()))
     unknown_fixed = sorted(set(fixed) - set(robot.names))

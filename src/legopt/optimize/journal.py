@@ -7,7 +7,9 @@ that metres, radians and the metric's units do not skew the quasi-Newton model.
 
 Trial points the model refuses are *rejected*, never a crash and never a silent NaN: a
 linkage that cannot close (or flips its assembly mode) at the stance pose, a rollout whose
-QP stopped converging, or a non-finite L or ∇L. Such a point z = z_k + Δ gets the value and
+QP stopped converging or that the controller did not carry out (a closed chain that opened, a
+stance foot that left the ground: `Options.max_loop_gap`, `max_stance_error`), or a non-finite
+L or ∇L. Such a point z = z_k + Δ gets the value and
 gradient of the quadratic along Δ that has the iterate's value and slope a = ∇f_kᵀΔ and its
 minimum at θ = refused_step of the way:
 
@@ -39,21 +41,28 @@ def _finite(v):
     return float(v) if v is not None and math.isfinite(v) else None
 
 
-def _rejection(aux: dict, value: float, grad) -> str | None:
+def _rejection(aux: dict, value: float, grad, limits) -> str | None:
     if not (np.isfinite(value) and np.all(np.isfinite(grad))):
         return "non-finite objective or gradient"
     if not converged(aux["qp_primal_max"], aux["qp_dual_max"]):
         return (f"the QP stopped converging in the rollout (primal residual {aux['qp_primal_max']:.2e}, "
                 f"dual {aux['qp_dual_max']:.2e})")
+    gap, stance = limits  # (an objective that does not report a figure is not judged on it)
+    if gap is not None and aux.get("loop_residual_max", 0.0) > gap:
+        return (f"a closed chain opened by {aux['loop_residual_max'] * 1e3:.3g} mm in the rollout (> {gap * 1e3:g} mm: "
+                f"a dead point or change point the controller did not carry it through)")
+    if stance is not None and aux.get("stance_height_error_max", 0.0) > stance:
+        return (f"a stance foot left the ground by {aux['stance_height_error_max'] * 1e3:.3g} mm in the rollout "
+                f"(> {stance * 1e3:g} mm)")
     return None
 
 
 class Journal:
     """SciPy's fun(z) → (f, ∇f): memoised, journaled, replayed on resume, rejecting bad points."""
 
-    def __init__(self, obj, mode, store: RunStore, progress, refused_step=None):
+    def __init__(self, obj, mode, store: RunStore, progress, refused_step=None, limits=(None, None)):
         self.obj, self.mode, self.store, self.progress = obj, mode, store, progress
-        self.refused_step = refused_step
+        self.refused_step, self.limits = refused_step, limits
         self.origin = None  # the last iterate: where the current line search starts (set by _optimize)
         lo, hi = obj.robot.bounds()
         idx = [obj.robot.names.index(n) for n in obj.free]
@@ -78,7 +87,7 @@ class Journal:
                "params": {n: float(v) for n, v in zip(self.obj.robot.names, np.asarray(self.obj.full(x)))}}
         try:
             value, aux, grad = self.obj.value_and_grad(x, self.mode)
-            reason = _rejection(aux, value, grad)
+            reason = _rejection(aux, value, grad, self.limits)
         except InfeasibleDesignError as e:
             value, aux, grad, reason = None, {}, None, str(e)
         if reason:  # strict JSON: a refused point's figures are null, and the reason says why

@@ -102,10 +102,19 @@ def design_losses(robot: Robot, spec: ObjectiveSpec, p, guess, s0: bool = True):
     aux = {**dict(zip(names, weighted)), "barrier": barrier,  # × Metric.scale in L
            "cond_max": jnp.max(trajs.loop_cond, initial=0.0),
            # worst QP residuals over all steps and tasks: the optimizer rejects a non-converged rollout
-           "qp_primal_max": jnp.max(trajs.qp_primal), "qp_dual_max": jnp.max(trajs.qp_dual)}
+           "qp_primal_max": jnp.max(trajs.qp_primal), "qp_dual_max": jnp.max(trajs.qp_dual),
+           # and one the controller did not carry out: chains that opened, a stance foot off the ground
+           "loop_residual_max": jnp.max(trajs.loop_residual),
+           "stance_height_error_max": stance_height_error(trajs)}
     sense = jnp.array([mt.METRICS[n].sense for n in names])
     scale = jnp.array([mt.METRICS[n].scale for n in names])
     return sense * weighted + scale * barrier, aux
+
+
+def stance_height_error(trajs):
+    """Worst height of a stance foot off the ground it stood on at the start (all tasks and steps), m."""
+    z = trajs.feet_pos[..., 2]
+    return jnp.max(jnp.where(trajs.contact > 0.5, jnp.abs(z - z[..., :1, :]), 0.0))
 
 
 def design_loss(robot: Robot, spec: ObjectiveSpec, p, guess, s0: bool = True):

@@ -53,7 +53,8 @@ def _optimize(store: RunStore, progress, objective) -> dict:
     cfg = load_config(store.config, str(store.path / "config.json"))
     obj = objective if objective is not None else make_objective(cfg.robot, cfg.spec, cfg.p0, cfg.fixed)
     store.repair()  # a kill may have torn the last journal line
-    fun = Journal(obj, cfg.options.mode, store, progress, cfg.options.refused_step)
+    fun = Journal(obj, cfg.options.mode, store, progress, cfg.options.refused_step,
+                  (cfg.options.max_loop_gap, cfg.options.max_stance_error))
     logged = store.iterations()
     if fun.journal:
         progress(f"{store.path}: resuming — replaying {len(fun.journal)} journaled evaluations")
@@ -86,7 +87,8 @@ def _optimize(store: RunStore, progress, objective) -> dict:
         "initial": _summary(first), "final": _summary(final),
     }
     p = np.array([final["params"][n] for n in robot.names])
-    store.write_result(result, {"robot": robot.name, "params": final["params"]}, export_design(robot, p))
+    store.write_result(result, {"robot": robot.name, "params": final["params"]}, export_design(robot, p),
+                       robot.urdf(p) if robot.urdf is not None else None)
     progress(f"{store.path}: {status} after {out.iterations} iterations, {len(fun.records)} evaluations "
              f"({result['rejected']} rejected): L {first['L']:.6g} → {final['L']:.6g}")
     return result

@@ -9,6 +9,7 @@
       result.json        status, message, counts, initial and final design (when finished)
       design.json        the optimized design, loadable with --design
       design.xml         its MJCF
+      design.urdf        its URDF, for a robot read from one (its joint origins and link inertials changed)
       .config.json       the configuration as the run started (resume refuses an edited config.json)
 
 A killed run loses at most the evaluation in flight: `--resume` replays the journal
@@ -28,8 +29,9 @@ from ..errors import LegoptError
 from ..files import strict, write_text
 
 FORMAT = "legopt-run/1"
-CONFIG, EVALS, ITERS, RESULT, DESIGN, MJCF, FROZEN = (
-    "config.json", "evaluations.jsonl", "iterations.jsonl", "result.json", "design.json", "design.xml", ".config.json")
+CONFIG, EVALS, ITERS, RESULT, DESIGN, MJCF, URDF, FROZEN = (
+    "config.json", "evaluations.jsonl", "iterations.jsonl", "result.json", "design.json", "design.xml", "design.urdf",
+    ".config.json")
 
 
 def dumps(obj, **kw) -> str:
@@ -170,7 +172,9 @@ class RunStore:
     def _write_json(self, name: str, data: dict) -> None:
         write_text(self.path / name, dumps(data, indent=2) + "\n")  # atomic: never a half-written result
 
-    def write_result(self, result: dict, design: dict, mjcf: str) -> None:
+    def write_result(self, result: dict, design: dict, mjcf: str, urdf: str | None = None) -> None:
         self._write_json(DESIGN, design)
         write_text(self.path / MJCF, mjcf)
+        if urdf is not None:
+            write_text(self.path / URDF, urdf)
         self._write_json(RESULT, result)
