@@ -12,6 +12,7 @@ import argparse
 import json
 import math
 import sys
+import warnings
 from pathlib import Path
 
 from .. import __version__
@@ -150,6 +151,8 @@ def main(argv=None) -> int:
         print(f"legopt {args.command}: error: give --json or --csv, not both", file=sys.stderr)
         return 2
     outputs = Outputs()
+    # legopt's warnings (a model's missing meshes, …) as one line each, like its errors
+    warnings.showwarning = lambda message, *_a, **_k: print(f"legopt {args.command}: warning: {message}", file=sys.stderr)
     try:
         result = args.run(args, outputs)
     except LegoptError as e:

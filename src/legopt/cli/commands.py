@@ -304,9 +304,10 @@ def _stride_plot(args, outputs: Outputs, steps, settings) -> dict:
     if not args.out:
         raise ConfigError("--stride-plot needs --out FIG.png")
     png = outputs.file(args.out, "--out")
-    designs = []
-    for f in args.stride_plot:
-        robot = get_robot(read_design_file(f).get("robot", args.robot))
+    designs, given = [], get_robot(args.robot)
+    for f in args.stride_plot:  # a design file names its robot; --robot gives a robot file's path
+        name = read_design_file(f).get("robot", given.name)
+        robot = given if name == given.name else get_robot(name)
         designs.append((_design_file_label(f), load_design(robot, f)))
     results = {label: run(d.robot, d.p, "nominal-trot", steps=steps, settings=settings) for label, d in designs}
     plotted, skipped = {}, {}

@@ -1,7 +1,11 @@
 """Built-in parametric robots: the registry every command's --robot chooses from."""
 
+from functools import lru_cache
+from pathlib import Path
+
 from ..errors import DesignError
 from .base import Design, Parameter, Robot, load_design, read_design_file
+from .robot_file import load_robot_file
 from .dog_v2 import DOG_V2, DOG_V2_FEMUR
 from .dog_v3 import DOG_V3
 
@@ -11,10 +15,23 @@ BASELINE_ROBOT = "dog-v2"  # the comparison baseline of Table II
 
 
 def get_robot(name: str) -> Robot:
+    """A built-in robot by name, or the robot a robot file (path/to/robot.toml) describes."""
+    if isinstance(name, str) and name.endswith(".toml"):
+        path = Path(name).resolve()
+        if not path.is_file():
+            raise DesignError(f"robot file {name} not found")
+        return _robot_file(path, path.stat().st_mtime_ns)
     try:
         return ROBOTS[name]
     except (KeyError, TypeError):
-        raise DesignError(f"unknown robot {name!r}; valid robots: {', '.join(ROBOTS)}") from None
+        raise DesignError(f"unknown robot {name!r}; valid robots: {', '.join(ROBOTS)}, or a robot file "
+                          f"(path/to/robot.toml)") from None
+
+
+@lru_cache(maxsize=None)
+def _robot_file(path: Path, mtime_ns: int) -> Robot:
+    # one Robot per file version: compiled functions are cached per Robot (it is a static argument)
+    return load_robot_file(path)
 
 
 __all__ = ["ROBOTS", "DEFAULT_ROBOT", "BASELINE_ROBOT", "Design", "Parameter", "Robot", "get_robot", "load_design",

@@ -1,0 +1,477 @@
+"""A robot file: a TOML file beside (or naming) an MJCF or URDF model, saying which sites are the
+feet, how the robot stands, its torque limits, and the design parameters and what they move.
+
+    name = "go2"
+    description = "Unitree Go2, thigh and calf lengths as design parameters"
+    model = "example-robot-data:robots/go2_description/urdf/go2.urdf"   # or a path relative to this file
+
+    [feet]                 # one per leg, in the planner's order: front left, front right, hind left, hind right
+    sites = ["FL_foot", "FR_foot", "RL_foot", "RR_foot"]   # sites, or fixed bodies (a URDF's foot links)
+    legs = ["FL", "FR", "HL", "HR"]                        # optional: the legs' names (default these)
+    radius = 0.022                                         # default: a sphere geom centred on the foot
+
+    [stance]               # the stance pose: feet on the ground under the hips, the base level at `height`
+    height = 0.28
+    guess = { thigh_joint = 0.8, calf_joint = -1.5 }   # Newton's start: joint name (or its ending) → rad,
+                                                       # or "home" (the model's keyframe); other joints 0
+
+    [actuators]
+    torque_limits = { calf_joint = 45.43 }   # N m: a number for all, or joint name (or ending) → bound;
+                                             # default: the model's (actuator or joint effort limits)
+    passive = []                             # hinges without a motor (an MJCF's: those without an actuator)
+
+    [tasks]                # optional: the tasks at this robot's scale (default: Table I scaled, sim/tasks.py)
+    nominal-trot = { speed = 0.3 }
+
+    [[parameters]]
+    name = "thigh_front"
+    moves = ["FL_calf_joint", "FR_calf_joint"]
+    bounds = [0.15, 0.30]
+    mass = "rod"
+
+A length parameter's `moves` lists placements: a joint (its body's origin in the parent's frame)
+or a site. Each moves along its own link (the direction from its body's origin to it in the leg's
+x–z plane; a lateral offset is kept), so the parameter's value is the length of its first entry's
+link in that plane (its default: that length in the model);
+an entry may be a table {name, coef (default 1), along (a placement of the same body whose
+direction it moves parallel to)}: e.g. a link rigid with the knee moves along the femur, and a foot
+segment shortened by what the femur gains has coef −1. How a stretched link's body follows
+(`mass`): "kept" (mass, centre of mass and inertia stay), "com" (mass and inertia stay, the centre
+of mass stretches with the link) or "rod" (constant density along the link: mass × s, the centre
+of mass and the second moment stretched — exact for a rod). Other kinds: `kind = "mass"` (a body's
+mass, its inertia scaled alike) and `kind = "com"` (a body's centre of mass moved along `axis`).
+"""
+
+from __future__ import annotations
+
+import math
+import tomllib
+from dataclasses import dataclass
+from importlib import metadata
+from pathlib import Path
+
+import jax.numpy as jnp
+import numpy as np
+
+from ..errors import DesignError
+from ..model.tree import Geometry, Loop, Topology, combine
+from .base import Parameter, Robot
+from .imported import ModelTree, read_model
+
+DEFAULT_LEGS = ("FL", "FR", "HL", "HR")
+MASS_RULES = ("kept", "com", "rod")
+KINDS = ("length", "mass", "com")
+KEYS = {
+    "": {"name", "description", "model", "feet", "stance", "actuators", "tasks", "parameters", "presets"},
+    "feet": {"sites", "legs", "radius"},
+    "stance": {"height", "guess"},
+    "actuators": {"torque_limits", "passive"},
+    "parameter": {"name", "kind", "unit", "bounds", "default", "moves", "mass", "body", "axis", "doc"},
+    "move": {"name", "coef", "along"},
+    "task": {"height", "speed"},
+}
+
+
+def _check_keys(table, where: str, kind: str, path):
+    if not isinstance(table, dict):
+        raise DesignError(f"{path}: {where or 'the file'} must be a table, got {table!r}")
+    unknown = sorted(set(table) - KEYS[kind])
+    if unknown:
+        raise DesignError(f"{path}: unknown key(s) {', '.join(unknown)} in {where or 'the file'}; "
+                          f"valid: {', '.join(sorted(KEYS[kind]))}")
+
+
+def _number(v, what: str, path) -> float:
+    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+        raise DesignError(f"{path}: {what} = {v!r} is not a finite number")
+    return float(v)
+
+
+def _match(names, key: str, what: str, path) -> list[int]:
+    """Indices of `names` equal to `key`, else ending with it (e.g. "calf_joint" → FL_calf_joint, …)."""
+    exact = [i for i, n in enumerate(names) if n == key]
+    found = exact or [i for i, n in enumerate(names) if n.endswith(key)]
+    if not found:
+        raise DesignError(f"{path}: {what} {key!r} names no joint of the model (joints: {', '.join(names)})")
+    return found
+
+
+def model_path(spec: str, robot_file: Path) -> Path:
+    """The model file: a path relative to the robot file, or "PACKAGE:path" inside an installed pip package."""
+    if ":" in spec and not Path(spec).is_absolute() and not (robot_file.parent / spec).exists():
+        package, _, rest = spec.partition(":")
+        try:
+            dist = metadata.distribution(package)
+        except metadata.PackageNotFoundError:
+            raise DesignError(f"{robot_file}: the model {spec} needs the pip package {package} "
+                              f"(pip install 'legopt[robots]')") from None
+        hits = [f for f in dist.files or () if str(f).replace("\\", "/").endswith(rest)]
+        if not hits:
+            raise DesignError(f"{robot_file}: the package {package} has no file {rest}")
+        return Path(dist.locate_file(hits[0]))
+    return (robot_file.parent / spec).resolve()
+
+
+@dataclass(frozen=True)
+class _Placement:
+    kind: str  # "joint" (a body's origin in its parent) or "site"
+    index: int  # body or site index
+    body: int  # the body it sits on (its parent, for a joint)
+
+
+def _placements(tree: ModelTree) -> dict[str, _Placement]:
+    out = {}
+    for i, j in enumerate(tree.joint_names, start=1):
+        out[j] = _Placement("joint", i, tree.parents[i])
+    for s, (name, b) in enumerate(zip(tree.site_names, tree.site_bodies)):
+        out.setdefault(name, _Placement("site", s, b))
+    return out
+
+
+def _vector(tree: ModelTree, pl: _Placement) -> np.ndarray:
+    return tree.placement[pl.index] if pl.kind == "joint" else tree.site_pos[pl.index]
+
+
+def _polar(xyz):
+    """(…, 3) Cartesian → the tree's planar polar (ℓ, β, y) (model/tree.py)."""
+    x, y, z = xyz[..., 0], xyz[..., 1], xyz[..., 2]
+    return jnp.stack([jnp.hypot(x, z), jnp.arctan2(z, x), y], axis=-1)
+
+
+@dataclass(frozen=True)
+class _Effects:
+    """How the parameters move the model (static, NumPy): placements linearly, links stretched."""
+
+    p_model: np.ndarray  # (n_p,) the parameters' values in the model
+    joint_rate: np.ndarray  # (nb, n_p, 3) d placement / d p
+    site_rate: np.ndarray  # (ns, n_p, 3)
+    stretches: tuple  # (body, kind, index, direction, length in the model, rule)
+    masses: tuple  # (parameter index, body)
+    coms: tuple  # (parameter index, body, axis)
+
+
+def _parameters(tree: ModelTree, entries, path) -> tuple[tuple[Parameter, ...], _Effects, dict]:
+    places = _placements(tree)
+    nb, ns, n = len(tree.body_names), len(tree.site_names), len(entries)
+    joint_rate, site_rate = np.zeros((nb, n, 3)), np.zeros((ns, n, 3))
+    params, p_model, stretches, masses, coms, touched = [], [], {}, [], [], {}
+    for k, e in enumerate(entries):
+        _check_keys(e, f"parameter {k + 1}", "parameter", path)
+        name = e.get("name")
+        if not isinstance(name, str) or not name.isidentifier():
+            raise DesignError(f"{path}: parameter {k + 1} needs a name (letters, digits, _), got {name!r}")
+        where = f"parameter {name}"
+        kind = e.get("kind", "length")
+        if kind not in KINDS:
+            raise DesignError(f"{path}: {where}: unknown kind {kind!r}; valid: {', '.join(KINDS)}")
+        bounds = e.get("bounds")
+        if not isinstance(bounds, list) or len(bounds) != 2:
+            raise DesignError(f"{path}: {where}: bounds must be [lower, upper], got {bounds!r}")
+        lo, hi = (_number(b, f"{where} bounds", path) for b in bounds)
+        touched[name] = set()
+        if kind == "length":
+            moves = e.get("moves")
+            if not isinstance(moves, list) or not moves:
+                raise DesignError(f"{path}: {where} moves nothing (give moves = [joint or site names])")
+            rule = e.get("mass", "kept")
+            if rule not in MASS_RULES:
+                raise DesignError(f"{path}: {where}: mass = {rule!r}; valid: {', '.join(MASS_RULES)}")
+            value = None
+            for m in moves:
+                m = {"name": m} if isinstance(m, str) else m
+                _check_keys(m, f"{where} moves", "move", path)
+                pl = places.get(m.get("name"))
+                if pl is None:
+                    raise DesignError(f"{path}: {where} moves {m.get('name')!r}, which is neither a joint nor a site "
+                                      f"of the model")
+                coef = _number(m.get("coef", 1.0), f"{where} coef", path)
+                r = _vector(tree, pl)
+                if "along" in m:
+                    ref = places.get(m["along"])
+                    if ref is None or ref.body != pl.body:
+                        raise DesignError(f"{path}: {where}: {m['name']} moves along {m['along']!r}, which is not a "
+                                          f"joint or site of the same body")
+                    r_dir = _vector(tree, ref)
+                else:
+                    r_dir = r
+                r_dir = np.asarray(r_dir) * [1.0, 0.0, 1.0]  # a link's length is its extent in the leg's (x, z) plane
+                length = float(np.linalg.norm(r_dir))
+                if length < 1e-9:
+                    raise DesignError(f"{path}: {where}: {m.get('along', m['name'])} lies on its body's y axis (no link "
+                                      f"in the leg's x–z plane to move along)")
+                d = r_dir / length
+                if np.linalg.norm(np.asarray(r)[[0, 2]]) < 1e-9:
+                    raise DesignError(f"{path}: {where}: {m['name']} lies on its body's y axis; it cannot move in x–z")
+                (joint_rate if pl.kind == "joint" else site_rate)[pl.index, k] += coef * d
+                if value is None:
+                    value = length
+                if "along" not in m:
+                    key = pl.body
+                    if key in stretches and stretches[key][1:3] != (pl.kind, pl.index):
+                        raise DesignError(f"{path}: {where} stretches the body {tree.body_names[key]} through "
+                                          f"{m['name']}, but another parameter stretches it through another placement")
+                    stretches[key] = (key, pl.kind, pl.index, d, length, rule)
+                touched[name].add(pl.body)
+            unit = e.get("unit", "m")
+        else:
+            body = e.get("body")
+            if body not in tree.body_names:
+                raise DesignError(f"{path}: {where}: body {body!r} is not a moving body of the model "
+                                  f"(bodies: {', '.join(tree.body_names)})")
+            b = tree.body(body)
+            touched[name].add(b)
+            if kind == "mass":
+                value, unit = float(tree.own[0][b]), e.get("unit", "kg")
+                masses.append((k, b))
+            else:
+                axis = np.asarray([_number(a, f"{where} axis", path) for a in e.get("axis", [])])
+                if axis.shape != (3,) or np.linalg.norm(axis) == 0:
+                    raise DesignError(f"{path}: {where}: axis must be a nonzero [x, y, z]")
+                value, unit = 0.0, e.get("unit", "m")
+                coms.append((k, b, axis / np.linalg.norm(axis)))
+        default = _number(e.get("default", value), f"{where} default", path)
+        if not lo <= default <= hi:
+            raise DesignError(f"{path}: {where}: its default {default:g} lies outside its bounds [{lo:g}, {hi:g}]")
+        params.append(Parameter(name, default, lo, hi, unit, e.get("doc", "")))
+        p_model.append(value)
+    names = [p.name for p in params]
+    if len(set(names)) != len(names):
+        raise DesignError(f"{path}: parameter names repeat: {', '.join(names)}")
+    for b, st in stretches.items():
+        if st[5] == "rod" and tree.own[0][b] <= 0:
+            raise DesignError(f"{path}: body {tree.body_names[b]} has no mass of its own to scale like a rod")
+    for _, b in masses:
+        if tree.own[0][b] <= 0:
+            raise DesignError(f"{path}: body {tree.body_names[b]} has no mass of its own to vary")
+    effects = _Effects(np.array(p_model), joint_rate, site_rate, tuple(stretches.values()), tuple(masses), tuple(coms))
+    return tuple(params), effects, touched
+
+
+def _builder(tree: ModelTree, fx: _Effects):
+    """build(p) → Geometry: the model's arrays, moved by the parameters (pure JAX, linear placements).
+
+    A stretched link's own inertial follows its mass rule; an inertial welded to it (a URDF's foot
+    link, a rotor) keeps its mass and moves with its origin site; a body with either is recombined.
+    """
+    moved_j = np.flatnonzero(np.abs(fx.joint_rate).sum(axis=(1, 2)) > 0)
+    moved_s = np.flatnonzero(np.abs(fx.site_rate).sum(axis=(1, 2)) > 0)
+    joint_polar0 = np.asarray(_polar(jnp.asarray(tree.placement)))
+    site_polar0 = np.asarray(_polar(jnp.asarray(tree.site_pos)))
+    own_m, own_c, own_I = tree.own
+    changed = ({b for b, *_ in fx.stretches} | {b for _, b in fx.masses} | {b for _, b, _ in fx.coms}
+               | {a.owner for a in tree.attached if a.site in set(moved_s)})
+
+    def state(p):
+        """Placements, sites and the changed bodies' own inertials {body: (m, com, I)} at p."""
+        p = jnp.asarray(p, dtype=float)
+        dp = p - fx.p_model
+        placement = jnp.asarray(tree.placement) + jnp.einsum("bkx,k->bx", fx.joint_rate, dp)
+        sites = jnp.asarray(tree.site_pos) + jnp.einsum("skx,k->sx", fx.site_rate, dp)
+        own = {b: (jnp.asarray(own_m[b]), jnp.asarray(own_c[b]), jnp.asarray(own_I[b])) for b in changed}
+        for b, kind, i, d, length, rule in fx.stretches:
+            s = jnp.dot(d, placement[i] if kind == "joint" else sites[i]) / length
+            D = jnp.eye(3) + (s - 1.0) * np.outer(d, d)
+            m, c, inertia = own[b]
+            if rule in ("com", "rod"):
+                c = D @ own_c[b]
+            if rule == "rod":  # constant density along d: the second moment about the com goes to s·D Σ D
+                sigma = s * D @ (np.trace(own_I[b]) / 2 * np.eye(3) - own_I[b]) @ D
+                m, inertia = s * own_m[b], jnp.trace(sigma) * jnp.eye(3) - sigma
+            own[b] = (m, c, inertia)
+        for k, b in fx.masses:
+            own[b] = (p[k], own[b][1], own_I[b] * p[k] / own_m[b])
+        for k, b, axis in fx.coms:
+            own[b] = (own[b][0], own[b][1] + dp[k] * axis, own[b][2])
+        return placement, sites, own
+
+    def build(p):
+        placement, sites, own = state(p)
+        mass, com, inertia = jnp.asarray(tree.mass), jnp.asarray(tree.com), jnp.asarray(tree.inertia)
+        for b in sorted(changed):
+            parts = [own[b]] + [(a.mass, a.com + sites[a.site] - tree.site_pos[a.site], a.inertia)
+                                for a in tree.attached if a.owner == b]
+            mb, cb, Ib = combine(*parts) if len(parts) > 1 else parts[0]
+            mass, com, inertia = mass.at[b].set(mb), com.at[b].set(cb), inertia.at[b].set(Ib)
+        joint_polar = jnp.asarray(joint_polar0)
+        if len(moved_j):
+            joint_polar = joint_polar.at[moved_j].set(_polar(placement[moved_j]))
+        site_polar = jnp.asarray(site_polar0)
+        if len(moved_s):
+            site_polar = site_polar.at[moved_s].set(_polar(sites[moved_s]))
+        return Geometry(joint_polar=joint_polar, mass=mass, com=com, inertia=inertia, site_polar=site_polar)
+
+    return build, state
+
+
+def _fmt(v) -> str:
+    return " ".join(f"{float(x):.12g}" for x in np.atleast_1d(v))
+
+
+def _urdf_writer(tree: ModelTree, state):
+    """p → the model's URDF with the design's joint origins and link inertials (None for an MJCF model)."""
+    if tree.path.suffix.lower() != ".urdf":
+        return None
+    import xml.etree.ElementTree as ET
+
+    def world(placement, sites):
+        """World positions at q = 0 of every MuJoCo body of the robot (legopt frames are world-aligned)."""
+        origin = [np.zeros(3)]
+        for i in range(1, len(tree.body_names)):
+            origin.append(origin[tree.parents[i]] + placement[i])
+        out = {}
+        for name, _, body, site in tree.links:
+            out[name] = origin[body] if body is not None else origin[tree.site_bodies[site]] + sites[site]
+        return out, origin
+
+    def write(p) -> str:
+        placement, sites, own = state(np.asarray(p, dtype=float))
+        placement, sites = np.asarray(placement), np.asarray(sites)
+        new, origin = world(placement, sites)
+        old, _ = world(tree.placement, tree.site_pos)
+        root = ET.parse(tree.path).getroot()
+        links = {name: (parent, body) for name, parent, body, _ in tree.links}
+        for joint in root.iter("joint"):
+            child = joint.find("child").get("link") if joint.find("child") is not None else None
+            if child not in links or np.allclose(new[child], old[child], rtol=0, atol=1e-12):
+                continue
+            parent = links[child][0]
+            xyz = tree.rotation[parent].T @ (new[child] - new[parent])
+            o = joint.find("origin")
+            if o is None:
+                o = ET.SubElement(joint, "origin")
+            o.set("xyz", _fmt(xyz))
+        for link in root.iter("link"):
+            body = links.get(link.get("name"), (None, None))[1]
+            if body not in own:
+                continue
+            m, c, inertia = (np.asarray(a) for a in own[body])
+            R = tree.rotation[link.get("name")]
+            inertial = link.find("inertial")
+            inertial.find("mass").set("value", f"{float(m):.12g}")
+            o = inertial.find("origin")
+            if o is None:
+                o = ET.SubElement(inertial, "origin")
+            o.set("xyz", _fmt(R.T @ c))
+            o.set("rpy", "0 0 0")
+            Il = R.T @ inertia @ R
+            for key, (i, j) in {"ixx": (0, 0), "ixy": (0, 1), "ixz": (0, 2), "iyy": (1, 1), "iyz": (1, 2), "izz": (2, 2)}.items():
+                inertial.find("inertia").set(key, f"{Il[i, j]:.12g}")
+        return ET.tostring(root, encoding="unicode")
+
+    return write
+
+
+def _torque_limits(tree: ModelTree, actuated_joints, given, path) -> tuple[float, ...]:
+    limits = {j: tree.torque_limits.get(j) for j in actuated_joints}
+    if given is not None:
+        if isinstance(given, dict):
+            for key, v in given.items():
+                for i in _match(list(actuated_joints), key, "torque_limits key", path):
+                    limits[actuated_joints[i]] = _number(v, f"torque_limits.{key}", path)
+        else:
+            limits = {j: _number(given, "torque_limits", path) for j in actuated_joints}
+    missing = [j for j, v in limits.items() if v is None or v <= 0]
+    if missing:
+        raise DesignError(f"{path}: no torque limit for {', '.join(missing)} in the model; give [actuators] torque_limits")
+    return tuple(limits[j] for j in actuated_joints)
+
+
+def load_robot_file(path) -> Robot:
+    """The Robot a robot file describes (every key, name and number checked, one line per error)."""
+    path = Path(path)
+    try:
+        data = tomllib.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise DesignError(f"robot file {path} not found") from None
+    except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError) as e:
+        raise DesignError(f"robot file {path} is not TOML: {e}") from None
+    _check_keys(data, "", "", path)
+    for key in ("name", "model", "feet", "stance"):
+        if key not in data:
+            raise DesignError(f"{path}: missing key {key!r}")
+    tree = read_model(model_path(str(data["model"]), path))
+
+    feet = data["feet"]
+    _check_keys(feet, "[feet]", "feet", path)
+    foot_names = feet.get("sites", [])
+    legs = tuple(feet.get("legs", DEFAULT_LEGS))
+    if len(foot_names) != len(DEFAULT_LEGS) or len(legs) != len(foot_names):
+        raise DesignError(f"{path}: [feet] sites must name 4 feet (FL, FR, HL, HR) and legs as many, got "
+                          f"{foot_names!r} and {list(legs)!r}")
+    for f in foot_names:
+        if f not in tree.site_names:
+            hinged = f in tree.body_names
+            raise DesignError(f"{path}: foot {f!r} is " + ("a body with a joint; name its foot site or fixed foot link"
+                              if hinged else f"neither a site nor a fixed body of the model (sites: "
+                              f"{', '.join(tree.site_names)})"))
+    feet_idx = tuple(tree.site_names.index(f) for f in foot_names)
+    if "radius" in feet:
+        radius = _number(feet["radius"], "[feet] radius", path)
+    else:
+        radii = [tree.sphere_radius.get(f) for f in foot_names]
+        if None in radii:
+            raise DesignError(f"{path}: no sphere geom at foot {foot_names[radii.index(None)]}: give [feet] radius")
+        radius = float(radii[0])
+
+    stance = data["stance"]
+    _check_keys(stance, "[stance]", "stance", path)
+    height = _number(stance.get("height"), "[stance] height", path)
+    guess = np.zeros(len(tree.joint_names))
+    g = stance.get("guess", {})
+    if g == "home":
+        if tree.home is None:
+            raise DesignError(f"{path}: [stance] guess = \"home\", but the model has no keyframe \"home\"")
+        guess = tree.home.copy()
+    elif isinstance(g, dict):
+        for key, v in g.items():
+            guess[_match(list(tree.joint_names), key, "[stance] guess key", path)] = _number(v, f"guess.{key}", path)
+    else:
+        raise DesignError(f"{path}: [stance] guess must be \"home\" or a table joint → angle")
+
+    act = data.get("actuators", {})
+    _check_keys(act, "[actuators]", "actuators", path)
+    actuated = list(tree.actuated)
+    for key in act.get("passive", []):
+        for i in _match(list(tree.joint_names), key, "[actuators] passive", path):
+            actuated[i + 1] = False
+    actuated_joints = [tree.joint_names[i - 1] for i in range(1, len(actuated)) if actuated[i]]
+    limits = _torque_limits(tree, actuated_joints, act.get("torque_limits"), path)
+
+    params, effects, touched = _parameters(tree, data.get("parameters", []), path)
+    name = data["name"]
+    loops = []
+    for lname, a, b in tree.loops:
+        chain = set()
+        for s in (a, b):
+            chain.update(_ancestors(tree.parents, tree.site_bodies[s]))
+        loops.append(Loop(lname, a, b, tuple(p.name for p in params if touched[p.name] & chain)))
+    topo = Topology(name=name, body_names=tree.body_names, joint_names=tree.joint_names, parents=tree.parents,
+                    axes=tree.axes, actuated=tuple(actuated), site_names=tree.site_names,
+                    site_bodies=tree.site_bodies, feet=feet_idx, legs=legs, torque_limits=limits, loops=tuple(loops),
+                    foot_radius=radius, base_size=tree.base_size)
+    presets = data.get("presets", {})
+    if not isinstance(presets, dict):
+        raise DesignError(f"{path}: presets must be a table name → {{parameter = value}}")
+    guides = tree.guides
+    build, state = _builder(tree, effects)
+    return Robot(name, data.get("description", f"{name} ({path.name})"), topo, params, build,
+                 lambda p: guess.copy(), height, presets=presets, guides=(lambda p: guides) if guides else None,
+                 task_overrides=_task_overrides(data.get("tasks", {}), path), source=str(path),
+                 urdf=_urdf_writer(tree, state))
+
+
+def _ancestors(parents, b) -> list[int]:
+    out = [b]
+    while parents[out[-1]] >= 0:
+        out.append(parents[out[-1]])
+    return out
+
+
+def _task_overrides(tasks, path) -> dict:
+    if not isinstance(tasks, dict):
+        raise DesignError(f"{path}: [tasks] must be a table of tasks")
+    out = {}
+    for name, t in tasks.items():
+        _check_keys(t, f"[tasks] {name}", "task", path)
+        out[name] = {k: _number(v, f"tasks.{name}.{k}", path) for k, v in t.items()}
+    return out
