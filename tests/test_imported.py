@@ -231,7 +231,8 @@ def test_bad_robot_files_are_one_line(tmp_path, capsys):
         f = tmp_path / f"r{k}.toml"
         f.write_text(text)
         assert main(["info", "--robot", str(f)]) == 2
-        lines = capsys.readouterr().err.strip().splitlines()
+        # (the copied URDF's meshes are missing: a warning line may come first)
+        lines = [line for line in capsys.readouterr().err.strip().splitlines() if ": warning: " not in line]
         assert len(lines) == 1 and says in lines[0], (text, lines)
     # a closed chain that cannot close: the re-imported Dog V3 with a crank far too short
     v3 = get_robot("dog-v3")

@@ -4,7 +4,7 @@ semi-implicit Euler (paper eq. 13), one `lax.scan` over the N steps of a task.
     u_{k+1} = u_k + h u̇*_k,   q_{k+1} = q_k ⊕ h u_{k+1}
 
 (⊕ integrates the base quaternion with the body-frame angular velocity), followed by a
-Gauss–Newton projection of the closed-chain closures (`model.loops.project`). The rollout is
+Gauss–Newton projection of the rigid constraints, the closed chains and the stance feet (`project`). The rollout is
 a pure function of the design vector p (and the host-computed stance guess), so
 `jax.jacfwd` of it is the paper's direct sensitivity analysis and `jax.grad` its adjoint.
 """
@@ -16,6 +16,7 @@ from typing import NamedTuple
 
 import jax
 import jax.numpy as jnp
+from jax.scipy.linalg import cho_factor, cho_solve
 
 from ..control import planner as pl
 from ..control.qp import SOLUTION_NAME
@@ -49,6 +50,31 @@ class Trajectory(NamedTuple):
     qp_iterations: jnp.ndarray  # (N,) interior-point iterations the QP needed
 
 
+def project(topo, geom, q, feet_target, stance):
+    """Post-stabilisation of the rigid constraints, q ← q ⊕ (−A⁺ r) (one Gauss–Newton step, minimum
+    norm over all coordinates): the closed chains (r = f_CKC) and the stance feet (r = foot − its
+    target, for the feet in stance over the step just taken).
+
+    The stance rows of the WBC, like its loop rows, make the step's constraint error O(h³); at the end
+    of a power-trot stance that residue, fed through the gentle stance gain (stance_time_constant),
+    lifted a foot 0.2 mm over ten steps (measured). A rigid foot on rigid ground does not move, so the
+    simulator projects it back, as it does the loops; MuJoCo's soft contacts do their own.
+    """
+    kin = dyn.kinematics(topo, geom, q)
+    feet = dyn.site_positions(topo, geom, q, kin)[jnp.array(topo.feet)]
+    m = jnp.repeat(stance, 3)
+    rows = [m[:, None] * dyn.site_jacobians(topo, geom, kin, topo.feet).reshape(-1, topo.nv)]
+    res = [m * (feet - feet_target).reshape(-1)]
+    free = [1.0 - m]  # a swing foot's rows are zero: an identity there keeps A Aᵀ positive definite
+    if topo.loops:
+        rows.insert(0, loops.loop_jacobian(topo, geom, q))
+        res.insert(0, loops.closure(topo, geom, q).reshape(-1))
+        free.insert(0, jnp.zeros(2 * len(topo.loops)))
+    A, r = jnp.concatenate(rows), jnp.concatenate(res)
+    y = cho_solve(cho_factor(A @ A.T + jnp.diag(jnp.concatenate(free))), r)
+    return dyn.integrate(q, -A.T @ y, 1.0)
+
+
 def simulate(robot: Robot, p, guess, ref: pl.Reference, steps: int = N, wbc: WBCConfig = WBCConfig(),
              gait: pl.GaitConfig = pl.GaitConfig(), h: float = H, x0=None) -> Trajectory:
     """Roll out the task `ref` from the stance state x0(p) (or from the given base-and-hinge q0 `x0`)."""
@@ -65,7 +91,7 @@ def simulate(robot: Robot, p, guess, ref: pl.Reference, steps: int = N, wbc: WBC
         t = k * h
         D, tg, out, ps = control_step(ctrl, q, u, t, ps)
         u_next = u + h * out.udot
-        q_next = loops.project(topo, geom, dyn.integrate(q, u_next, h))
+        q_next = project(topo, geom, dyn.integrate(q, u_next, h), tg.feet_pos, tg.contact)
         rec = Trajectory(
             t=t, q=q, u=u, tau=out.tau, lam=out.lam_feet, contact=tg.contact, udot=out.udot,
             base_ref=tg.base.pos, base_vel_ref=tg.base.vel, feet_pos=D.feet_pos, feet_ref=tg.feet_pos,
