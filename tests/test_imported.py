@@ -242,3 +242,18 @@ def test_bad_robot_files_are_one_line(tmp_path, capsys):
     assert main(["info", "--robot", str(tmp_path / "short.toml")]) == 2
     lines = capsys.readouterr().err.strip().splitlines()
     assert len(lines) == 1 and "loop" in lines[0] and "a3" in lines[0], lines
+
+
+def test_joint_ranges_are_the_models():
+    """The URDF's joint limits hold: a Go2 whose stance would straighten its knees past their range
+    is refused by name, and the exported MJCF keeps the ranges for MuJoCo."""
+    from legopt.errors import InfeasibleDesignError
+    from legopt.sim.initial_state import solve_initial_state
+
+    robot = get_robot(GO2)
+    assert robot.topology.joint_ranges[2] == pytest.approx((-2.7227, -0.83776))
+    with pytest.raises(InfeasibleDesignError, match=r"FL_calf_joint = -0\.7\d+ rad at the stance pose, outside its range"):
+        solve_initial_state(robot, np.full(4, 0.16))
+    m = mujoco.MjModel.from_xml_string(export_design(robot, robot.defaults()))
+    j = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, "FL_calf_joint")
+    assert m.jnt_limited[j] and np.allclose(m.jnt_range[j], (-2.7227, -0.83776))

@@ -59,6 +59,7 @@ class ModelTree:
     axes: tuple[tuple[float, float, float], ...]  # per body (body 0: zeros)
     actuated: tuple[bool, ...]  # per body
     torque_limits: dict  # joint name → |τ| bound (None: the model gives none)
+    ranges: tuple[tuple[float, float], ...]  # per hinge, rad (±inf where the model sets no limit)
     placement: np.ndarray  # (nb, 3) joint origin in the parent's (aligned) frame
     mass: np.ndarray  # (nb,) each body's, with the inertials welded to it
     com: np.ndarray  # (nb, 3)
@@ -156,6 +157,7 @@ def read_model(path) -> ModelTree:
     mujoco.mj_kinematics(m, d)
 
     owner, bodies, joints, parents, axes, origin = {root: 0}, [root], [], [-1], [(0.0, 0.0, 0.0)], [d.xpos[root].copy()]
+    ranges = []
     for b in range(root + 1, m.nbody):
         par = m.body_parentid[b]
         if par not in owner:
@@ -172,6 +174,7 @@ def read_model(path) -> ModelTree:
         owner[b] = len(bodies)
         bodies.append(b)
         joints.append(m.joint(j).name or f"{m.body(b).name}_joint")
+        ranges.append(tuple(float(v) for v in m.jnt_range[j]) if m.jnt_limited[j] else (-np.inf, np.inf))
         parents.append(owner[par])
         axes.append(tuple(float(a) for a in _snap(d.xaxis[j])))
         origin.append(d.xanchor[j].copy())
@@ -294,7 +297,7 @@ def read_model(path) -> ModelTree:
     return ModelTree(
         name=m.body(root).name if not spec.modelname else spec.modelname,
         body_names=tuple(m.body(b).name for b in bodies), joint_names=tuple(joints), parents=tuple(parents),
-        axes=tuple(axes), actuated=actuated, torque_limits=limits, placement=placement,
+        axes=tuple(axes), actuated=actuated, torque_limits=limits, ranges=tuple(ranges), placement=placement,
         mass=mass, com=com, inertia=inertia,
         own=(np.array([o[0] for o in own]), np.array([o[1] for o in own]), np.array([o[2] for o in own])),
         attached=attached, rotation={m.body(b).name: d.xmat[b].reshape(3, 3).copy() for b in range(root, m.nbody)},

@@ -448,7 +448,8 @@ def load_robot_file(path) -> Robot:
     topo = Topology(name=name, body_names=tree.body_names, joint_names=tree.joint_names, parents=tree.parents,
                     axes=tree.axes, actuated=tuple(actuated), site_names=tree.site_names,
                     site_bodies=tree.site_bodies, feet=feet_idx, legs=legs, torque_limits=limits, loops=tuple(loops),
-                    foot_radius=radius, base_size=tree.base_size)
+                    foot_radius=radius, base_size=tree.base_size,
+                    joint_ranges=tree.ranges if any(np.isfinite(r).any() for r in tree.ranges) else ())
     presets = data.get("presets", {})
     if not isinstance(presets, dict):
         raise DesignError(f"{path}: presets must be a table name → {{parameter = value}}")

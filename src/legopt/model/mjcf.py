@@ -49,7 +49,9 @@ def to_mjcf(topo: Topology, geom: Geometry, home_qpos=None, timestep: float = TI
             lines.append(f'{pad}  <freejoint name="root"/>')
             lines.append(f'{pad}  <geom name="torso" type="box" size="{_f(np.array(topo.base_size) / 2)}" rgba="0.3 0.4 0.6 1"/>')
         else:
-            lines.append(f'{pad}  <joint name={quoteattr(topo.joint_names[i - 1])} type="hinge" axis="{_f(topo.axes[i])}"/>')
+            rng = topo.joint_ranges[i - 1] if topo.joint_ranges else (-np.inf, np.inf)
+            limit = f' range="{_f(rng)}" limited="true"' if np.isfinite(rng).all() else ""
+            lines.append(f'{pad}  <joint name={quoteattr(topo.joint_names[i - 1])} type="hinge" axis="{_f(topo.axes[i])}"{limit}/>')
         lines.append(f"{pad}  {inertial(i)}")
         for j in children[i]:  # a capsule from this body's origin to each child joint (visual only)
             if i > 0 and np.linalg.norm(r[j]) > 1e-9:

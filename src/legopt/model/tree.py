@@ -80,12 +80,16 @@ class Topology:
     loops: tuple[Loop, ...] = ()
     foot_radius: float = 0.02
     base_size: tuple[float, float, float] = (0.70, 0.26, 0.14)
+    # (lower, upper) of each hinge, rad, ±inf where unlimited; () for a robot without joint limits
+    joint_ranges: tuple[tuple[float, float], ...] = ()
 
     def __post_init__(self):
         if len(self.joint_names) != self.nb - 1:
             raise ValueError("one joint name per non-base body")
         if len(self.legs) != len(self.feet):
             raise ValueError(f"{len(self.feet)} feet but {len(self.legs)} leg names")
+        if self.joint_ranges and (len(self.joint_ranges) != self.nj or any(lo >= hi for lo, hi in self.joint_ranges)):
+            raise ValueError(f"need one (lower, upper) range per hinge ({self.nj}), got {self.joint_ranges}")
         if len(self.torque_limits) != self.nu_act or not all(t > 0 for t in self.torque_limits):
             raise ValueError(f"need one positive torque limit per actuated joint ({self.nu_act}), "
                              f"got {self.torque_limits}")
@@ -148,6 +152,13 @@ class Topology:
         while self.parents[out[-1]] >= 0:
             out.append(self.parents[out[-1]])
         return out
+
+    def range_violation(self, q):
+        """How far the hinges of q lie outside their ranges, rad (0 inside; 0 without ranges)."""
+        if not self.joint_ranges:
+            return jnp.zeros(())
+        lo, hi = (jnp.asarray([r[i] for r in self.joint_ranges]) for i in (0, 1))
+        return jnp.max(jnp.maximum(jnp.maximum(lo - q[7:], q[7:] - hi), 0.0))
 
     def selection(self):
         """S ∈ {0,1}^{nτ×nv}: τ acts on the actuated hinges."""

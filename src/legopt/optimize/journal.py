@@ -51,6 +51,8 @@ def _rejection(aux: dict, value: float, grad, limits) -> str | None:
     if gap is not None and aux.get("loop_residual_max", 0.0) > gap:
         return (f"a closed chain opened by {aux['loop_residual_max'] * 1e3:.3g} mm in the rollout (> {gap * 1e3:g} mm: "
                 f"a dead point or change point the controller did not carry it through)")
+    if aux.get("joint_range_violation_max", 0.0) > 1e-6:  # hinges hold their ranges (a URDF's, an MJCF's)
+        return f"a hinge left its range by {aux['joint_range_violation_max']:.3g} rad in the rollout"
     if stance is not None and aux.get("stance_height_error_max", 0.0) > stance:
         return (f"a stance foot left the ground by {aux['stance_height_error_max'] * 1e3:.3g} mm in the rollout "
                 f"(> {stance * 1e3:g} mm)")

@@ -105,6 +105,7 @@ def design_losses(robot: Robot, spec: ObjectiveSpec, p, guess, s0: bool = True):
            "qp_primal_max": jnp.max(trajs.qp_primal), "qp_dual_max": jnp.max(trajs.qp_dual),
            # and one the controller did not carry out: chains that opened, a stance foot off the ground
            "loop_residual_max": jnp.max(trajs.loop_residual),
+           "joint_range_violation_max": jnp.max(trajs.range_violation),
            "stance_height_error_max": stance_height_error(trajs)}
     sense = jnp.array([mt.METRICS[n].sense for n in names])
     scale = jnp.array([mt.METRICS[n].scale for n in names])

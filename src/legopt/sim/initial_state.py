@@ -103,6 +103,9 @@ def solve_initial_state(robot: Robot, p) -> StanceReport:
         r = int(np.linalg.matrix_rank(J[rows])) if rows else 0
         dof[leg] = len(hinges) - r
     _check_assembly_mode(robot, points)
+    for (lo, hi), name, v in zip(topo.joint_ranges, topo.joint_names, q0[7:]):
+        if not lo - 1e-9 <= v <= hi + 1e-9:
+            raise InfeasibleDesignError(f"{name} = {v:.3f} rad at the stance pose, outside its range [{lo:g}, {hi:g}] rad")
     return StanceReport(q0, float(np.abs(res).max()), loop_res, rank, dof)
 
 

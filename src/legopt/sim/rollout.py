@@ -45,6 +45,7 @@ class Trajectory(NamedTuple):
     feet_ref: jnp.ndarray  # (N, 4, 3)
     loop_residual: jnp.ndarray  # (N,) max |f_CKC|, m
     loop_cond: jnp.ndarray  # (N, n_loops) condition number of each loop's passive-joint Jacobian
+    range_violation: jnp.ndarray  # (N,) how far a hinge lies outside its range, rad (0: within)
     qp_primal: jnp.ndarray  # (N,) QP primal residual
     qp_dual: jnp.ndarray  # (N,) QP dual residual
     qp_iterations: jnp.ndarray  # (N,) interior-point iterations the QP needed
@@ -96,7 +97,7 @@ def simulate(robot: Robot, p, guess, ref: pl.Reference, steps: int = N, wbc: WBC
             t=t, q=q, u=u, tau=out.tau, lam=out.lam_feet, contact=tg.contact, udot=out.udot,
             base_ref=tg.base.pos, base_vel_ref=tg.base.vel, feet_pos=D.feet_pos, feet_ref=tg.feet_pos,
             loop_residual=jnp.max(jnp.abs(loops.closure(topo, geom, q)), initial=0.0),
-            loop_cond=loops.passive_condition_numbers(topo, geom, q),
+            loop_cond=loops.passive_condition_numbers(topo, geom, q), range_violation=topo.range_violation(q),
             qp_primal=out.sol.primal_residual, qp_dual=out.sol.dual_residual, qp_iterations=out.sol.iterations,
         )
         return (q_next, u_next, ps), rec

@@ -92,6 +92,7 @@ def tracking(rec, spec: Task, gait: GaitConfig, mu: float, h: float = H, nominal
         "stance_drift_max_m": stance_drift(rec),
         "loop_residual_max_m": float(np.asarray(rec.loop_residual).max()),
         "loop_condition_max": float(np.asarray(rec.loop_cond).max(initial=0.0)),
+        "joint_range_violation_max_rad": float(np.asarray(getattr(rec, "range_violation", 0.0)).max(initial=0.0)),
         "torque_max_Nm": float(np.abs(tau).max()),
         "friction_violation_N": float(fric.max()),
         "swing_force_max_N": float(np.abs(np.where(c, 0.0, lam)).max()),
