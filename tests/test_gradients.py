@@ -107,12 +107,17 @@ def test_objective_modes_and_fixed_parameters():
 # paper:V3-SMAV, central FD with h = 1e-8 and 2e-8 agree for all 30 components (h vs 2h within
 # 1e-5) and match AD to ≤ 7.8e-6 relative (h = 1e-7: 60 % well conditioned; 1e-6: up to 5e-2 off).
 # Round-off at 1e-8 is ε·L/h ≈ 1e-5 against gradients of 1e4–1e5.
+# (That was with the foot control of e5940e6. With today's, paper:V3-SMAV's upper five-bar nears a
+# dead point at the end of a POWER TROT stance (loops open 5e-5 m, a stance foot 0.22 mm: the
+# optimizer would refuse it), and FD there is off by up to 6.6e-4 in ξ; the check runs at paper:V3-PZR,
+# which stays regular (passive κ ≤ 2.8, loops ≤ 2e-8 m, stance feet ≤ 0.05 mm; measured).)
 FULL_HORIZON_FD_STEP = 1e-8
+FULL_HORIZON_DESIGN = "paper:V3-PZR"
 
 
 @pytest.mark.slow
 def test_full_horizon_gradient():
-    robot, p, f = setup("dog-v3", "paper:V3-SMAV", ObjectiveSpec())
+    robot, p, f = setup("dog-v3", FULL_HORIZON_DESIGN, ObjectiveSpec())
     J = np.asarray(jax.jit(jax.jacfwd(f))(jnp.asarray(p)))
     J_rev = np.asarray(jax.jit(jax.jacrev(f))(jnp.asarray(p)))
     assert np.abs(J - J_rev).max() <= 1e-8 * np.abs(J).max()

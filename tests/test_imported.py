@@ -180,9 +180,10 @@ def test_stands_and_trots_all_tasks(path):
             assert mj.tracking["stride_speed_error_max_m_s"] <= mj.tracking["stride_speed_tolerance_m_s"], task
 
 
-def test_length_gradients_equal_central_differences():
-    """The exact (adjoint) gradient of Go2's four lengths against central FD, on a short horizon."""
-    robot = get_robot(GO2)
+@pytest.mark.parametrize("path", [GO2, SOLO], ids=["go2", "solo12"])
+def test_length_gradients_equal_central_differences(path):
+    """The exact (adjoint) gradient of the four lengths against central FD, on a short horizon."""
+    robot = get_robot(path)
     spec = ObjectiveSpec(steps=100, tasks=("stand", "nominal-trot"), gait=pl.GaitConfig(settle_time=0.1, ramp_time=0.4))
     x = robot.defaults() + [0.004, -0.003, 0.002, 0.005]
     obj = make_objective(robot, spec, x)
