@@ -47,7 +47,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--steps", type=int, default=508)
     ap.add_argument("--repeat", type=int, default=5)
-    ap.add_argument("--preset", default="paper:V3-SMAV")  # well conditioned: FD is meaningful there
+    ap.add_argument("--preset", default="paper:V3-PZR")  # regular in every task: FD is meaningful there
     ap.add_argument("--out", default="docs/benchmarks/gradient.json")
     args = ap.parse_args()
 

@@ -48,41 +48,41 @@
         <inertial pos="0 0 0" mass="9.9999999999999995e-07" fullinertia="1.0000000000000001e-09 1.0000000000000001e-09 1.0000000000000001e-09 0 0 0"/>
         <body name="HL_femur" pos="0 0 0">
           <joint name="HL_H" type="hinge" axis="0 -1 0"/>
-          <inertial pos="0 0 -0.099084348968620783" mass="0.90000000000000002" fullinertia="0.0030900000000000007 0.0030900000000000007 0.00018000000000000001 0 0 0"/>
-          <geom type="capsule" size="0.015" fromto="0 0 0 1.2134333081002078e-17 0 -0.19816869793724157" rgba="0.7 0.7 0.7 1"/>
-          <geom type="capsule" size="0.015" fromto="0 0 0 0.048147046449709942 0 -0.19816869793724157" rgba="0.7 0.7 0.7 1"/>
-          <body name="HL_tibia" pos="1.2134333081002078e-17 0 -0.19816869793724157">
+          <inertial pos="0 0 -0.10000000037732179" mass="0.90000000000000002" fullinertia="0.0030900000000000007 0.0030900000000000007 0.00018000000000000001 0 0 0"/>
+          <geom type="capsule" size="0.015" fromto="0 0 0 1.2246468037682125e-17 0 -0.20000000075464358" rgba="0.7 0.7 0.7 1"/>
+          <geom type="capsule" size="0.015" fromto="0 0 0 0.05000000469250207 0 -0.20000000075464361" rgba="0.7 0.7 0.7 1"/>
+          <body name="HL_tibia" pos="1.2246468037682125e-17 0 -0.20000000075464358">
             <joint name="HL_K" type="hinge" axis="0 -1 0"/>
-            <inertial pos="0 0 -0.082262440702494305" mass="0.59999999999999998" fullinertia="0.00134 0.00134 0.00012 0 0 0"/>
-            <geom type="capsule" size="0.015" fromto="0 0 0 1.007424346963586e-17 0 -0.16452488140498861" rgba="0.7 0.7 0.7 1"/>
-            <site name="HL_knee_lever" pos="3.8571333999766272e-18 0 0.062991768772222553" size="0.01"/>
-            <geom type="capsule" size="0.012" fromto="0 0 0 3.8571333999766272e-18 0 0.062991768772222553" rgba="0.8 0.6 0.3 1"/>
-            <body name="HL_foot" pos="1.007424346963586e-17 0 -0.16452488140498861">
+            <inertial pos="0 0 -0.080000001877000709" mass="0.59999999999999998" fullinertia="0.00134 0.00134 0.00012 0 0 0"/>
+            <geom type="capsule" size="0.015" fromto="0 0 0 9.7971746230451172e-18 0 -0.16000000375400142" rgba="0.7 0.7 0.7 1"/>
+            <site name="HL_knee_lever" pos="3.6739406732817199e-18 0 0.060000004504803514" size="0.01"/>
+            <geom type="capsule" size="0.012" fromto="0 0 0 3.6739406732817199e-18 0 0.060000004504803514" rgba="0.8 0.6 0.3 1"/>
+            <body name="HL_foot" pos="9.7971746230451172e-18 0 -0.16000000375400142">
               <joint name="HL_P" type="hinge" axis="0 -1 0"/>
-              <inertial pos="0 0 -0.098653210328884938" mass="0.40000000000000002" fullinertia="0.0013733333333333338 0.0013733333333333338 8.0000000000000007e-05 0 0 0"/>
-              <site name="HL_ankle_lever" pos="0.053160303054868296 0 0" size="0.01"/>
-              <geom type="capsule" size="0.012" fromto="0 0 0 0.053160303054868296 0 0" rgba="0.8 0.6 0.3 1"/>
-              <site name="HL_foot" pos="1.2081533825487954e-17 0 -0.19730642065776988" size="0.01"/>
-              <geom type="capsule" size="0.012" fromto="0 0 0 1.2081533825487954e-17 0 -0.19730642065776988" rgba="0.8 0.6 0.3 1"/>
-              <geom name="HL_foot" type="sphere" size="0.02" pos="1.2081533825487954e-17 0 -0.19730642065776988" contype="0" conaffinity="1" condim="3" friction="0.7 0.005 0.0001" rgba="0.1 0.1 0.1 1"/>
+              <inertial pos="0 0 -0.099999997745677527" mass="0.40000000000000002" fullinertia="0.0013733333333333338 0.0013733333333333338 8.0000000000000007e-05 0 0 0"/>
+              <site name="HL_ankle_lever" pos="0.049999999436900568 0 0" size="0.01"/>
+              <geom type="capsule" size="0.012" fromto="0 0 0 0.049999999436900568 0 0" rgba="0.8 0.6 0.3 1"/>
+              <site name="HL_foot" pos="1.2246467715398652e-17 0 -0.19999999549135505" size="0.01"/>
+              <geom type="capsule" size="0.012" fromto="0 0 0 1.2246467715398652e-17 0 -0.19999999549135505" rgba="0.8 0.6 0.3 1"/>
+              <geom name="HL_foot" type="sphere" size="0.02" pos="1.2246467715398652e-17 0 -0.19999999549135505" contype="0" conaffinity="1" condim="3" friction="0.7 0.005 0.0001" rgba="0.1 0.1 0.1 1"/>
             </body>
           </body>
-          <body name="HL_lower_coupler" pos="0.048147046449709942 0 -0.19816869793724157">
+          <body name="HL_lower_coupler" pos="0.05000000469250207 0 -0.20000000075464361">
             <joint name="HL_E" type="hinge" axis="0 -1 0"/>
-            <inertial pos="0 0 -0.0798291247858125" mass="0.17000000000000001" fullinertia="0.00037966666666666666 0.00037966666666666666 3.4000000000000007e-05 0 0 0"/>
-            <site name="HL_lower_coupler_end" pos="9.7762482147679917e-18 0 -0.159658249571625" size="0.01"/>
-            <geom type="capsule" size="0.012" fromto="0 0 0 9.7762482147679917e-18 0 -0.159658249571625" rgba="0.8 0.6 0.3 1"/>
+            <inertial pos="0 0 -0.079999998967649449" mass="0.17000000000000001" fullinertia="0.00037966666666666666 0.00037966666666666666 3.4000000000000007e-05 0 0 0"/>
+            <site name="HL_lower_coupler_end" pos="9.7971742667523453e-18 0 -0.1599999979352989" size="0.01"/>
+            <geom type="capsule" size="0.012" fromto="0 0 0 9.7971742667523453e-18 0 -0.1599999979352989" rgba="0.8 0.6 0.3 1"/>
           </body>
         </body>
         <body name="HL_crank" pos="0 0 0">
           <joint name="HL_T" type="hinge" axis="0 -1 0"/>
-          <inertial pos="0 0 -0.028625643035670167" mass="0.10000000000000001" fullinertia="4.0000000000000003e-05 4.0000000000000003e-05 2.0000000000000002e-05 0 0 0"/>
-          <geom type="capsule" size="0.015" fromto="0 0 0 3.5056302117168194e-18 0 -0.057251286071340335" rgba="0.7 0.7 0.7 1"/>
-          <body name="HL_upper_coupler" pos="3.5056302117168194e-18 0 -0.057251286071340335">
+          <inertial pos="0 0 -0.029999999624599309" mass="0.10000000000000001" fullinertia="4.0000000000000003e-05 4.0000000000000003e-05 2.0000000000000002e-05 0 0 0"/>
+          <geom type="capsule" size="0.015" fromto="0 0 0 3.673940351468734e-18 0 -0.059999999249198618" rgba="0.7 0.7 0.7 1"/>
+          <body name="HL_upper_coupler" pos="3.673940351468734e-18 0 -0.059999999249198618">
             <joint name="HL_C" type="hinge" axis="0 -1 0"/>
-            <inertial pos="0 0 -0.10058139599164079" mass="0.20000000000000001" fullinertia="0.00068666666666666691 0.00068666666666666691 4.0000000000000003e-05 0 0 0"/>
-            <site name="HL_upper_coupler_end" pos="1.2317668465493532e-17 0 -0.20116279198328157" size="0.01"/>
-            <geom type="capsule" size="0.012" fromto="0 0 0 1.2317668465493532e-17 0 -0.20116279198328157" rgba="0.8 0.6 0.3 1"/>
+            <inertial pos="0 0 -0.10000000187700125" mass="0.20000000000000001" fullinertia="0.00068666666666666691 0.00068666666666666691 4.0000000000000003e-05 0 0 0"/>
+            <site name="HL_upper_coupler_end" pos="1.2246468221339891e-17 0 -0.20000000375400251" size="0.01"/>
+            <geom type="capsule" size="0.012" fromto="0 0 0 1.2246468221339891e-17 0 -0.20000000375400251" rgba="0.8 0.6 0.3 1"/>
           </body>
         </body>
       </body>
@@ -91,51 +91,61 @@
         <inertial pos="0 0 0" mass="9.9999999999999995e-07" fullinertia="1.0000000000000001e-09 1.0000000000000001e-09 1.0000000000000001e-09 0 0 0"/>
         <body name="HR_femur" pos="0 0 0">
           <joint name="HR_H" type="hinge" axis="0 -1 0"/>
-          <inertial pos="0 0 -0.099084348968620783" mass="0.90000000000000002" fullinertia="0.0030900000000000007 0.0030900000000000007 0.00018000000000000001 0 0 0"/>
-          <geom type="capsule" size="0.015" fromto="0 0 0 1.2134333081002078e-17 0 -0.19816869793724157" rgba="0.7 0.7 0.7 1"/>
-          <geom type="capsule" size="0.015" fromto="0 0 0 0.048147046449709942 0 -0.19816869793724157" rgba="0.7 0.7 0.7 1"/>
-          <body name="HR_tibia" pos="1.2134333081002078e-17 0 -0.19816869793724157">
+          <inertial pos="0 0 -0.10000000037732179" mass="0.90000000000000002" fullinertia="0.0030900000000000007 0.0030900000000000007 0.00018000000000000001 0 0 0"/>
+          <geom type="capsule" size="0.015" fromto="0 0 0 1.2246468037682125e-17 0 -0.20000000075464358" rgba="0.7 0.7 0.7 1"/>
+          <geom type="capsule" size="0.015" fromto="0 0 0 0.05000000469250207 0 -0.20000000075464361" rgba="0.7 0.7 0.7 1"/>
+          <body name="HR_tibia" pos="1.2246468037682125e-17 0 -0.20000000075464358">
             <joint name="HR_K" type="hinge" axis="0 -1 0"/>
-            <inertial pos="0 0 -0.082262440702494305" mass="0.59999999999999998" fullinertia="0.00134 0.00134 0.00012 0 0 0"/>
-            <geom type="capsule" size="0.015" fromto="0 0 0 1.007424346963586e-17 0 -0.16452488140498861" rgba="0.7 0.7 0.7 1"/>
-            <site name="HR_knee_lever" pos="3.8571333999766272e-18 0 0.062991768772222553" size="0.01"/>
-            <geom type="capsule" size="0.012" fromto="0 0 0 3.8571333999766272e-18 0 0.062991768772222553" rgba="0.8 0.6 0.3 1"/>
-            <body name="HR_foot" pos="1.007424346963586e-17 0 -0.16452488140498861">
+            <inertial pos="0 0 -0.080000001877000709" mass="0.59999999999999998" fullinertia="0.00134 0.00134 0.00012 0 0 0"/>
+            <geom type="capsule" size="0.015" fromto="0 0 0 9.7971746230451172e-18 0 -0.16000000375400142" rgba="0.7 0.7 0.7 1"/>
+            <site name="HR_knee_lever" pos="3.6739406732817199e-18 0 0.060000004504803514" size="0.01"/>
+            <geom type="capsule" size="0.012" fromto="0 0 0 3.6739406732817199e-18 0 0.060000004504803514" rgba="0.8 0.6 0.3 1"/>
+            <body name="HR_foot" pos="9.7971746230451172e-18 0 -0.16000000375400142">
               <joint name="HR_P" type="hinge" axis="0 -1 0"/>
-              <inertial pos="0 0 -0.098653210328884938" mass="0.40000000000000002" fullinertia="0.0013733333333333338 0.0013733333333333338 8.0000000000000007e-05 0 0 0"/>
-              <site name="HR_ankle_lever" pos="0.053160303054868296 0 0" size="0.01"/>
-              <geom type="capsule" size="0.012" fromto="0 0 0 0.053160303054868296 0 0" rgba="0.8 0.6 0.3 1"/>
-              <site name="HR_foot" pos="1.2081533825487954e-17 0 -0.19730642065776988" size="0.01"/>
-              <geom type="capsule" size="0.012" fromto="0 0 0 1.2081533825487954e-17 0 -0.19730642065776988" rgba="0.8 0.6 0.3 1"/>
-              <geom name="HR_foot" type="sphere" size="0.02" pos="1.2081533825487954e-17 0 -0.19730642065776988" contype="0" conaffinity="1" condim="3" friction="0.7 0.005 0.0001" rgba="0.1 0.1 0.1 1"/>
+              <inertial pos="0 0 -0.099999997745677527" mass="0.40000000000000002" fullinertia="0.0013733333333333338 0.0013733333333333338 8.0000000000000007e-05 0 0 0"/>
+              <site name="HR_ankle_lever" pos="0.049999999436900568 0 0" size="0.01"/>
+              <geom type="capsule" size="0.012" fromto="0 0 0 0.049999999436900568 0 0" rgba="0.8 0.6 0.3 1"/>
+              <site name="HR_foot" pos="1.2246467715398652e-17 0 -0.19999999549135505" size="0.01"/>
+              <geom type="capsule" size="0.012" fromto="0 0 0 1.2246467715398652e-17 0 -0.19999999549135505" rgba="0.8 0.6 0.3 1"/>
+              <geom name="HR_foot" type="sphere" size="0.02" pos="1.2246467715398652e-17 0 -0.19999999549135505" contype="0" conaffinity="1" condim="3" friction="0.7 0.005 0.0001" rgba="0.1 0.1 0.1 1"/>
             </body>
           </body>
-          <body name="HR_lower_coupler" pos="0.048147046449709942 0 -0.19816869793724157">
+          <body name="HR_lower_coupler" pos="0.05000000469250207 0 -0.20000000075464361">
             <joint name="HR_E" type="hinge" axis="0 -1 0"/>
-            <inertial pos="0 0 -0.0798291247858125" mass="0.17000000000000001" fullinertia="0.00037966666666666666 0.00037966666666666666 3.4000000000000007e-05 0 0 0"/>
-            <site name="HR_lower_coupler_end" pos="9.7762482147679917e-18 0 -0.159658249571625" size="0.01"/>
-            <geom type="capsule" size="0.012" fromto="0 0 0 9.7762482147679917e-18 0 -0.159658249571625" rgba="0.8 0.6 0.3 1"/>
+            <inertial pos="0 0 -0.079999998967649449" mass="0.17000000000000001" fullinertia="0.00037966666666666666 0.00037966666666666666 3.4000000000000007e-05 0 0 0"/>
+            <site name="HR_lower_coupler_end" pos="9.7971742667523453e-18 0 -0.1599999979352989" size="0.01"/>
+            <geom type="capsule" size="0.012" fromto="0 0 0 9.7971742667523453e-18 0 -0.1599999979352989" rgba="0.8 0.6 0.3 1"/>
           </body>
         </body>
         <body name="HR_crank" pos="0 0 0">
           <joint name="HR_T" type="hinge" axis="0 -1 0"/>
-          <inertial pos="0 0 -0.028625643035670167" mass="0.10000000000000001" fullinertia="4.0000000000000003e-05 4.0000000000000003e-05 2.0000000000000002e-05 0 0 0"/>
-          <geom type="capsule" size="0.015" fromto="0 0 0 3.5056302117168194e-18 0 -0.057251286071340335" rgba="0.7 0.7 0.7 1"/>
-          <body name="HR_upper_coupler" pos="3.5056302117168194e-18 0 -0.057251286071340335">
+          <inertial pos="0 0 -0.029999999624599309" mass="0.10000000000000001" fullinertia="4.0000000000000003e-05 4.0000000000000003e-05 2.0000000000000002e-05 0 0 0"/>
+          <geom type="capsule" size="0.015" fromto="0 0 0 3.673940351468734e-18 0 -0.059999999249198618" rgba="0.7 0.7 0.7 1"/>
+          <body name="HR_upper_coupler" pos="3.673940351468734e-18 0 -0.059999999249198618">
             <joint name="HR_C" type="hinge" axis="0 -1 0"/>
-            <inertial pos="0 0 -0.10058139599164079" mass="0.20000000000000001" fullinertia="0.00068666666666666691 0.00068666666666666691 4.0000000000000003e-05 0 0 0"/>
-            <site name="HR_upper_coupler_end" pos="1.2317668465493532e-17 0 -0.20116279198328157" size="0.01"/>
-            <geom type="capsule" size="0.012" fromto="0 0 0 1.2317668465493532e-17 0 -0.20116279198328157" rgba="0.8 0.6 0.3 1"/>
+            <inertial pos="0 0 -0.10000000187700125" mass="0.20000000000000001" fullinertia="0.00068666666666666691 0.00068666666666666691 4.0000000000000003e-05 0 0 0"/>
+            <site name="HR_upper_coupler_end" pos="1.2246468221339891e-17 0 -0.20000000375400251" size="0.01"/>
+            <geom type="capsule" size="0.012" fromto="0 0 0 1.2246468221339891e-17 0 -0.20000000375400251" rgba="0.8 0.6 0.3 1"/>
           </body>
         </body>
       </body>
     </body>
   </worldbody>
+  <tendon>
+    <fixed name="HL_lower_four_bar_guide"><joint joint="HL_K" coef="1"/><joint joint="HL_P" coef="1"/></fixed>
+    <fixed name="HL_upper_five_bar_guide"><joint joint="HL_T" coef="1"/><joint joint="HL_H" coef="-1"/><joint joint="HL_K" coef="-1"/></fixed>
+    <fixed name="HR_lower_four_bar_guide"><joint joint="HR_K" coef="1"/><joint joint="HR_P" coef="1"/></fixed>
+    <fixed name="HR_upper_five_bar_guide"><joint joint="HR_T" coef="1"/><joint joint="HR_H" coef="-1"/><joint joint="HR_K" coef="-1"/></fixed>
+  </tendon>
   <equality>
     <connect name="HL_upper_five_bar" site1="HL_upper_coupler_end" site2="HL_knee_lever"/>
     <connect name="HL_lower_four_bar" site1="HL_lower_coupler_end" site2="HL_ankle_lever"/>
     <connect name="HR_upper_five_bar" site1="HR_upper_coupler_end" site2="HR_knee_lever"/>
     <connect name="HR_lower_four_bar" site1="HR_lower_coupler_end" site2="HR_ankle_lever"/>
+    <tendon name="HL_lower_four_bar_guide" tendon1="HL_lower_four_bar_guide" polycoef="1.0796059133344471e-06 0 0 0 0"/>
+    <tendon name="HL_upper_five_bar_guide" tendon1="HL_upper_five_bar_guide" polycoef="3.1415927228147202 0 0 0 0"/>
+    <tendon name="HR_lower_four_bar_guide" tendon1="HR_lower_four_bar_guide" polycoef="1.0796059133344471e-06 0 0 0 0"/>
+    <tendon name="HR_upper_five_bar_guide" tendon1="HR_upper_five_bar_guide" polycoef="3.1415927228147202 0 0 0 0"/>
   </equality>
   <actuator>
     <motor name="FL_HAA" joint="FL_HAA" ctrlrange="-60 60" ctrllimited="true"/>
@@ -152,6 +162,6 @@
     <motor name="HR_T" joint="HR_T" ctrlrange="-60 60" ctrllimited="true"/>
   </actuator>
   <keyframe>
-    <key name="home" qpos="0 0 0.47999999999999998 1 0 0 0 0 -0.6068849106766957 1.2137698213533912 0 -0.6068849106766957 1.2137698213533912 0 0.35780028750848603 -1.3539772610475762 1.3518184665827739 -1.3465205050299955 2.2197495259638282 -1.8287603725204229 0 0.35780028750848603 -1.3539772610475762 1.3518184665827739 -1.3465205050299955 2.2197495259638282 -1.8287603725204229" qvel="0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0"/>
+    <key name="home" qpos="0 0 0.47999999999999998 1 0 0 0 0 -0.6068849106766957 1.2137698213533912 0 -0.6068849106766957 1.2137698213533912 0 0.34752774357278521 -1.3662473706541385 1.3662484502600518 -1.366247707669797 2.1228730957333672 -1.7753453222119784 0 0.34752774357278521 -1.3662473706541385 1.3662484502600518 -1.366247707669797 2.1228730957333672 -1.7753453222119784" qvel="0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0"/>
   </keyframe>
 </mujoco>
