@@ -7,6 +7,11 @@ export JAX_ENABLE_X64 := 1
 # Persistent JAX compilation cache, shared by every checkout: rollouts compile once per machine.
 export JAX_COMPILATION_CACHE_DIR ?= $(HOME)/.cache/legopt/jax
 
+# The report test opens pages in Debian's Chromium (headless, driven by Playwright)
+CHROMIUM := /usr/bin/chromium
+SUDO    := $(shell [ "$$(id -u)" -ne 0 ] && command -v sudo)
+DEMO    := out/demo/femur-smav
+
 .PHONY: demo test test-slow setup clean
 
 $(STAMP): pyproject.toml
@@ -17,16 +22,23 @@ $(STAMP): pyproject.toml
 
 setup: $(STAMP)
 
-demo: $(STAMP)
-	mkdir -p out
-	$(BIN)/legopt export --robot dog-v3 --out out/dog-v3.xml
-	$(BIN)/legopt evaluate --robot dog-v3
+$(CHROMIUM):
+	$(SUDO) apt-get update -qq
+	DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq chromium >/dev/null
 
-test: $(STAMP)
+# The main job on a small real problem: the Dog V2 femur study for SMAV (examples/femur-smav.toml),
+# validated in MuJoCo, as an HTML report. A second `make demo` resumes (or reuses) the run.
+demo: $(STAMP)
+	@if [ -f $(DEMO)/config.json ]; then $(BIN)/legopt optimize --out $(DEMO) --resume --progress always; \
+	else $(BIN)/legopt optimize --config examples/femur-smav.toml --progress always; fi
+	$(BIN)/legopt report $(DEMO) --out out/demo/report --progress always
+	@echo "open $(abspath out/demo/report/index.html) in a browser"
+
+test: $(STAMP) $(CHROMIUM)
 	$(BIN)/python -m pytest -q -m "not slow"
 
 # Full 508-step horizons of every Table II design (minutes); CI runs their reduced form.
-test-slow: $(STAMP)
+test-slow: $(STAMP) $(CHROMIUM)
 	$(BIN)/python -m pytest -q -m slow
 
 clean:

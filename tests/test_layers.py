@@ -10,15 +10,16 @@ from legopt.designs import ROBOTS
 
 SRC = Path(__file__).parent.parent / "src" / "legopt"
 
-# layer → the legopt layers it may import (besides itself); errors, files and the package root are leaves
-LEAVES = {"errors", "files", "__init__"}
+# layer → the legopt layers it may import (besides itself); errors, files, progress and the package root are leaves
+LEAVES = {"errors", "files", "progress", "__init__"}
 ALLOWED = {
     "errors": set(),
     "files": set(),
+    "progress": set(),
     "metrics": {"errors"},
     "model": {"errors"},
     "control": {"model", "errors"},
-    "designs": {"model", "errors"},
+    "designs": {"model", "errors", "files"},
     "sim": {"model", "control", "designs", "metrics", "errors"},
     "export": {"model", "designs", "sim", "errors"},
     "optimize": {"model", "control", "designs", "sim", "metrics", "export"} | LEAVES,

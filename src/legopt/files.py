@@ -25,6 +25,20 @@ def atomic(path):
         tmp.unlink(missing_ok=True)
 
 
+def read_toml(path, what: str, error) -> dict:
+    """The TOML file at `path` as a dict; `error` (an exception class) names `what` it is if it is
+    missing or not TOML."""
+    import tomllib
+
+    path = Path(path)
+    try:
+        return tomllib.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise error(f"{what} {path} not found") from None
+    except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError) as e:
+        raise error(f"{what} {path} is not TOML: {e}") from None
+
+
 def write_text(path, text: str) -> None:
     with atomic(path) as tmp:
         tmp.write_text(text)

@@ -70,6 +70,8 @@ def build_parser() -> argparse.ArgumentParser:
             p.add_argument("--robot", default=DEFAULT_ROBOT, help=f"{robots} (default {DEFAULT_ROBOT})")
             p.add_argument("--design", default=None, help='JSON design file {"robot": ..., "params": {...}} (SI units)')
         p.add_argument("--json", action="store_true", help="machine-readable output (strict JSON)")
+        p.add_argument("--progress", choices=("auto", "always", "never"), default="auto",
+                       help="progress messages on stderr (auto: on a terminal, and not with --json)")
         p.set_defaults(run=run, show=display)
         return p
 
@@ -110,7 +112,9 @@ def build_parser() -> argparse.ArgumentParser:
     task_list(p)
     p.add_argument("--max-iter", type=_count, default=None, help="default 40")
     p.add_argument("--mode", default=None, choices=list(MODES), help="gradient mode (default reverse)")
-    p.add_argument("--out", required=True, help="run folder (config, journal, iteration log, final design + MJCF)")
+    p.add_argument("--out", default=None, help="run folder (config, journal, iteration log, final design + MJCF)")
+    p.add_argument("--config", default=None, help="a run file (TOML: robot, metric, init, fix, tasks, weights, steps, "
+                                                   "out, [optimizer], [barrier]); the command line wins")
     p.add_argument("--resume", action="store_true", help="continue the run in --out from its journal (its config rules)")
 
     p = command("table", c.table, show.table, "Table II from run folders: initial → optimized parameters, metrics",
@@ -124,6 +128,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("runs", nargs="+", help="finished run folders")
     p.add_argument("--out", required=True, help="output PNG")
     p.add_argument("--leg", default="HL", help="leg to draw (default HL, a hind leg)")
+    p = command("report", c.report, show.report, "an HTML page of runs: Table II in legopt and MuJoCo, convergence, "
+                                                  "legs, stride, tracking, the robot moving", design=False)
+    p.add_argument("runs", nargs="+", help="run folders (finished, still running, or killed)")
+    p.add_argument("--out", required=True, help="folder for index.html (self-contained: opens offline from disk)")
+    p.add_argument("--no-mujoco", action="store_true", help="skip the MuJoCo validation (our simulator only)")
     p = command("validate", c.validate, show.validate, "run a design in MuJoCo under the same planner + WBC "
                                                        "(sim-to-sim check); or --stride-plot: the paper's Fig. 6")
     p.add_argument("--task", default="nominal-trot", choices=[*tk.TASKS, "all"])
@@ -140,6 +149,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv=None) -> int:
     from ..files import strict
+    from ..progress import silent
     from .paths import Outputs
 
     parser = build_parser()
@@ -151,6 +161,8 @@ def main(argv=None) -> int:
         print(f"legopt {args.command}: error: give --json or --csv, not both", file=sys.stderr)
         return 2
     outputs = Outputs()
+    watched = args.progress == "always" or (args.progress == "auto" and not args.json and sys.stderr.isatty())
+    args.progress = (lambda m: print(m, file=sys.stderr, flush=True)) if watched else silent
     # legopt's warnings (a model's missing meshes, …) as one line each, like its errors
     warnings.showwarning = lambda message, *_a, **_k: print(f"legopt {args.command}: warning: {message}", file=sys.stderr)
     try:
@@ -161,7 +173,7 @@ def main(argv=None) -> int:
         return 2
     except KeyboardInterrupt:
         outputs.discard()
-        kept = args.command == "optimize" and (Path(args.out) / "config.json").exists()
+        kept = args.command == "optimize" and args.out and (Path(args.out) / "config.json").exists()
         hint = f" ({args.out} keeps every evaluation so far: continue with --resume)" if kept else ""
         print(f"legopt {args.command}: interrupted{hint}", file=sys.stderr)
         return 2

@@ -12,6 +12,7 @@ import numpy as np
 
 from ..designs import DEFAULT_ROBOT, get_robot, load_design, read_design_file
 from ..errors import ConfigError, DesignError
+from ..progress import first_use
 from ..sim import tasks as tk
 from .paths import Outputs
 
@@ -91,7 +92,8 @@ def simulate(args, outputs: Outputs) -> dict:
     design = _design(args)
     task = tk.task(args.task).name
     warnings = _horizon_warnings(design.robot, (task,), args.steps)
-    res = evaluate(design.robot, design.p, steps=args.steps, tasks=(task,))
+    with first_use(args.progress, f"{design.robot.name}: {task}, {args.steps} steps"):
+        res = evaluate(design.robot, design.p, steps=args.steps, tasks=(task,))
     traj = jax.tree_util.tree_map(lambda a: np.asarray(a[0]), res.pop("trajectories"))
     out = {"robot": design.robot.name, "task": task, "steps": args.steps, "params": design.params,
            **res["tasks"][task], "warnings": warnings}
@@ -115,7 +117,8 @@ def evaluate(args, outputs: Outputs) -> dict:
     design = _design(args)
     names = tuple(t.name for t in tk.tasks(args.tasks or tk.DEFAULT))
     warnings = _horizon_warnings(design.robot, names, args.steps)
-    res = run(design.robot, design.p, steps=args.steps, tasks=names)
+    with first_use(args.progress, f"{design.robot.name}: {len(names)} tasks × {args.steps} steps"):
+        res = run(design.robot, design.p, steps=args.steps, tasks=names)
     res.pop("trajectories")
     return {**res, "warnings": warnings}
 
@@ -161,7 +164,8 @@ def gradient(args, outputs: Outputs) -> dict:
                             f"for FD (passive-joint κ up to {aux['cond_max']:.0f}); trust --mode reverse, or try a "
                             f"smaller --fd-step")
     else:
-        value, aux, grad = obj.value_and_grad(x, args.mode)
+        with first_use(args.progress, f"{design.robot.name}: the rollout and its {args.mode}-mode gradient"):
+            value, aux, grad = obj.value_and_grad(x, args.mode)
         out["wall_time_s"] = time.perf_counter() - t0
         t0 = time.perf_counter()  # a second call shows the cost without compilation
         obj.value_and_grad(x, args.mode)
@@ -207,19 +211,49 @@ def _show(v) -> str:
     return ",".join(v) if isinstance(v, tuple) else str(v)
 
 
-def optimize(args, outputs: Outputs) -> dict:
-    import sys
+def _run_file(args) -> dict:
+    """--config FILE merged under the command line (an option given there wins); fills args."""
+    from ..optimize.run_file import read_run_file
 
+    file = read_run_file(args.config) if args.config else {}
+    for key in ("robot", "metric", "init", "fix", "tasks", "steps", "out"):
+        if getattr(args, key) is None:
+            setattr(args, key, file.get(key))
+    if args.out is None:
+        raise ConfigError("optimize needs a run folder: --out, or out = … in the --config file")
+    options = dict(file.get("options") or {})
+    for key, value in (("max_iter", args.max_iter), ("mode", args.mode)):
+        if value is not None:
+            options[key] = value
+    return {"options": options, "weights": file.get("weights"), "barrier": file.get("barrier") or {}}
+
+
+def _weights(given: dict | None, tasks) -> tuple[float, ...] | None:
+    if given is None:
+        return None
+    missing, extra = [t for t in tasks if t not in given], sorted(set(given) - set(tasks))
+    if missing or extra:
+        raise ConfigError(f"[weights] must give one weight per task of the run ({', '.join(tasks)})"
+                          + (f"; missing: {', '.join(missing)}" if missing else "")
+                          + (f"; not among the run's tasks: {', '.join(extra)}" if extra else ""))
+    return tuple(float(given[t]) for t in tasks)
+
+
+def optimize(args, outputs: Outputs) -> dict:
     from ..optimize import run
     from ..optimize.config import Options, RunConfig, load_config
     from ..optimize.objective import ObjectiveSpec
     from ..optimize.store import RunError, RunStore
 
-    progress = lambda msg: print(msg, file=sys.stderr, flush=True)  # noqa: E731  (stdout stays clean for --json)
+    progress = args.progress  # stderr, where a person watches (cli/__init__): stdout stays clean for --json
+    extra = _run_file(args)
     if args.resume:
         store = RunStore.open(args.out)
         cfg = load_config(store.config, str(Path(args.out) / "config.json"))
         conflicts = _resume_conflicts(args, cfg)
+        stored = dataclasses.asdict(cfg.options)
+        conflicts += [f"[optimizer] {k} = {v!r} (the run has {stored.get(k)!r})"
+                      for k, v in extra["options"].items() if k not in ("max_iter", "mode") and stored.get(k) != v]
         if conflicts:
             raise RunError(f"--resume continues {args.out} with its own configuration, but "
                            f"{'; '.join(conflicts)}: drop them, or start a new run with another --out")
@@ -227,9 +261,10 @@ def optimize(args, outputs: Outputs) -> dict:
     out = outputs.folder(args.out, "--out")
     robot = get_robot(args.robot or DEFAULT_ROBOT)
     p0, init_name = _initial_design(robot, args.init)
-    spec = ObjectiveSpec(metric=args.metric or "smav", steps=args.steps or tk.N, tasks=tuple(args.tasks or tk.DEFAULT),
-                         gait=tk.gait_for(robot))
-    options = Options(max_iter=args.max_iter or Options.max_iter, mode=args.mode or Options.mode)
+    tasks = tuple(tk.task(t).name for t in (args.tasks or tk.DEFAULT))
+    spec = ObjectiveSpec(metric=args.metric or "smav", steps=args.steps or tk.N, tasks=tasks,
+                         weights=_weights(extra["weights"], tasks), gait=tk.gait_for(robot), **extra["barrier"])
+    options = Options(**extra["options"])
     cfg = RunConfig(robot, p0, spec, tuple(args.fix or ()), options, init_name)
     run.check(cfg)  # refusals first: a refused run prints one line and nothing else
     progress(f"optimizing {robot.name} ({init_name or 'defaults'}) for {spec.metric.upper()}, "
@@ -267,6 +302,22 @@ def draw(args, outputs: Outputs) -> dict:
     return {"out": str(out), "runs": list(args.runs)}
 
 
+def report(args, outputs: Outputs) -> dict:
+    from ..files import write_text
+    from ..report.build import build
+    from ..report.page import SECTIONS, render
+
+    folder = outputs.folder(args.out, "--out")
+    data = build(args.runs, mujoco=not args.no_mujoco, progress=args.progress)
+    page = render(data)
+    folder.mkdir(exist_ok=True)
+    index = folder / "index.html"
+    write_text(index, page)
+    return {"out": str(index), "bytes": len(page.encode()), "sections": list(SECTIONS), "wall_time_s": data["wall_s"],
+            "runs": {r["view"].name: {"state": r["view"].state, "shown_as_optimized": r["view"].best_label,
+                                      "missing": r["missing"]} for r in data["runs"]}}
+
+
 def _design_file_label(path: str) -> str:
     """A stride-plot label: the run folder's name for a run's design.json, else the file's stem."""
     f = Path(path)
@@ -289,7 +340,9 @@ def validate(args, outputs: Outputs) -> dict:
     out = {"robot": design.robot.name, "params": design.params, "steps": steps, "tasks": {},
            "warnings": _horizon_warnings(design.robot, names, steps)}
     for task in names:
+        args.progress(f"MuJoCo: {design.robot.name}, {task}, {steps} steps")
         r = run(design.robot, design.p, task, steps=steps, settings=settings)
+        args.progress(f"  {'fell: ' + r.cause if r.fell else 'no fall'}; {r.wall_time_s:.1f} s")
         out["tasks"][task] = r.to_dict()
         if save:
             save_npz(r, save if len(names) == 1 else save.with_name(f"{save.stem}_{task}{save.suffix or '.npz'}"))

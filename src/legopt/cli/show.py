@@ -122,3 +122,11 @@ def validate(d: dict):
               f"{_num(tk.get('stride_speed_error_max_m_s'), '.3f'):>7s} {_num(tk.get('roll_pitch_max_deg'), '6.2f'):>6s} "
               f"{_num(None if loop is None else loop * 1e3, '8.3f'):>8s}  "
               f"{'FELL at %.2f s: %s' % (r['fall_time'], r['cause']) if r['fell'] else 'ok'}")
+
+
+def report(d: dict):
+    for name, r in d["runs"].items():
+        print(f"{name}: {r['state']}, shown as optimized: {r['shown_as_optimized']}")
+        for m in r["missing"]:
+            print(f"  missing: {m}")
+    print(f"report: {d['out']} ({d['bytes'] / 1e6:.1f} MB, {d['wall_time_s']:.0f} s)")

@@ -45,7 +45,6 @@ mass, its inertia scaled alike) and `kind = "com"` (a body's centre of mass move
 from __future__ import annotations
 
 import math
-import tomllib
 from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
@@ -54,6 +53,7 @@ import jax.numpy as jnp
 import numpy as np
 
 from ..errors import DesignError
+from ..files import read_toml
 from ..model.tree import Geometry, Loop, Topology, combine
 from .base import Parameter, Robot
 from .imported import ModelTree, read_model
@@ -379,12 +379,7 @@ def _torque_limits(tree: ModelTree, actuated_joints, given, path) -> tuple[float
 def load_robot_file(path) -> Robot:
     """The Robot a robot file describes (every key, name and number checked, one line per error)."""
     path = Path(path)
-    try:
-        data = tomllib.loads(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise DesignError(f"robot file {path} not found") from None
-    except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError) as e:
-        raise DesignError(f"robot file {path} is not TOML: {e}") from None
+    data = read_toml(path, "robot file", DesignError)
     _check_keys(data, "", "", path)
     for key in ("name", "model", "feet", "stance"):
         if key not in data:

@@ -59,10 +59,14 @@ def _iteration_record(k: int, fun: Journal, rec: dict) -> dict:
             "elapsed_s": fun.elapsed()}
 
 
-def _print_iteration(progress, it: dict):
-    progress(f"  it {it['iter']:3d}  L {it['L']:.6g}  |g| {it['grad_norm']:.3g}  SMAV {it['smav']:.1f}  "
-             f"PQ {it['pq']:.1f}  PZR {it['pzr']:.2f}  κmax {it['cond_max']:.0f}  evals {it['evaluations']}  "
-             f"{it['elapsed_s']:.0f} s")
+def _print_iteration(progress, it: dict, first_wall_s: float = 0.0):
+    # seconds per evaluation after the first (which includes compiling)
+    n = it["evaluations"]
+    each = f", {(it['elapsed_s'] - first_wall_s) / (n - 1):.1f} s each" if n > 1 else ""
+    step = "" if it.get("step_scaled") is None else f"  step {it['step_scaled']:.3g}"
+    progress(f"  it {it['iter']:3d}  L {it['L']:.6g}  |proj g| {it['projected_grad_scaled_inf']:.2e}{step}  "
+             f"SMAV {it['smav']:.1f}  PQ {it['pq']:.1f}  PZR {it['pzr']:.2f}  κmax {it['cond_max']:.0f}  "
+             f"evals {n} ({it['rejected']} refused{each})  {it['elapsed_s']:.0f} s")
 
 
 def run(fun: Journal, z0, options: Options, log: Callable[[int, dict], None], progress) -> Outcome:

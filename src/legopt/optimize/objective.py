@@ -51,10 +51,11 @@ FD_STEP = 1e-5
 
 @dataclass(frozen=True)
 class ObjectiveSpec:
-    """What is optimized: metric, tasks (weights of Table I), horizon, barrier, controller."""
+    """What is optimized: metric, tasks and their weights (None: Table I's), horizon, barrier, controller."""
 
     metric: str = "smav"
     tasks: tuple[str, ...] = tk.DEFAULT
+    weights: tuple[float, ...] | None = None
     steps: int = tk.N
     barrier: bool = True
     cond_threshold: float = 50.0  # κ(J_CKC) above which the barrier acts
@@ -67,6 +68,15 @@ class ObjectiveSpec:
     def __post_init__(self):
         mt.metric(self.metric)
         tk.tasks(self.tasks)
+        if self.weights is not None:
+            w = self.weights
+            if len(w) != len(self.tasks):
+                raise ConfigError(f"{len(w)} weights for {len(self.tasks)} tasks ({', '.join(self.tasks)})")
+            for name, v in zip(self.tasks, w):
+                if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0:
+                    raise ConfigError(f"the weight of task {name} must be a finite number ≥ 0, got {v!r}")
+            if not sum(w) > 0:
+                raise ConfigError("the task weights sum to zero: nothing to optimize")
         if isinstance(self.steps, bool) or not isinstance(self.steps, int) or self.steps < 1:
             raise ConfigError(f"steps must be a whole number ≥ 1, got {self.steps!r}")
         for name in ("cond_threshold", "cond_max", "barrier_weight", "barrier_delta"):
@@ -75,6 +85,11 @@ class ObjectiveSpec:
                 raise ConfigError(f"{name} must be a finite number ≥ 0, got {v!r}")
         if not 1.0 <= self.cond_threshold < self.cond_max:
             raise ConfigError(f"need 1 ≤ cond_threshold < cond_max, got {self.cond_threshold:g} and {self.cond_max:g}")
+
+
+def task_weights(spec: ObjectiveSpec) -> tuple[float, ...]:
+    """The weight of each of the spec's tasks in L (Table I's unless the spec sets its own)."""
+    return tuple(map(float, spec.weights)) if spec.weights is not None else tk.weights(spec.tasks)
 
 
 def design_losses(robot: Robot, spec: ObjectiveSpec, p, guess, s0: bool = True):
@@ -89,7 +104,7 @@ def design_losses(robot: Robot, spec: ObjectiveSpec, p, guess, s0: bool = True):
     x0 = None if s0 else jax.lax.stop_gradient(initial_state(robot, p, guess)[0])
     sim = lambda ref: simulate(robot, p, guess, ref, spec.steps, spec.wbc, gait, x0=x0)  # noqa: E731
     trajs = jax.vmap(sim)(tk.reference(spec.tasks, robot))
-    w = jnp.array(tk.weights(spec.tasks))
+    w = jnp.array(task_weights(spec))
     w = w / jnp.sum(w)
     names = tuple(mt.METRICS)
     per_task = jax.vmap(lambda u, tau: jnp.stack([mt.value(n, u, tau, topo.actuated_dofs) for n in names]))(

@@ -14,6 +14,7 @@ import numpy as np
 
 from ..errors import LegoptError
 from ..export import export_design
+from ..progress import first_use
 from ..sim.initial_state import solve_initial_state
 from ..sim.tasks import gait_for, horizon_problem
 from .config import RunConfig, load_config, run_config
@@ -60,15 +61,25 @@ def _optimize(store: RunStore, progress, objective) -> dict:
         progress(f"{store.path}: resuming — replaying {len(fun.journal)} journaled evaluations")
     robot = cfg.robot
     z0 = fun.z_of(cfg.p0[[robot.names.index(n) for n in obj.free]])
-    first = fun.record(z0)
+    if fun.journal:
+        first = fun.record(z0)
+    else:
+        with first_use(progress, f"the rollout and its {cfg.options.mode}-mode gradient "
+                                 f"({len(cfg.spec.tasks)} tasks × {cfg.spec.steps} steps)"):
+            first = fun.record(z0)
     if first["status"] != "ok":
         raise OptimizationError(f"the initial design is refused: {first['reason']}")
 
+    last_z = []
+
     def log(k, rec):
         it = _iteration_record(k, fun, rec)
+        # the step from the previous iterate, in range-scaled variables (1 = a parameter's whole range)
+        it["step_scaled"] = float(np.linalg.norm(np.subtract(rec["z"], last_z[-1]))) if last_z else None
+        last_z.append(rec["z"])
         if k >= len(logged):  # replayed iterations are already in the log
             store.append_iteration(it)
-        _print_iteration(progress, it)
+        _print_iteration(progress, it, fun.records[0]["wall_s"])
 
     out = run(fun, z0, cfg.options, log, progress)
     if fun.replayed < len(fun.journal):

@@ -38,15 +38,17 @@ def leg_segments(robot, p, leg: str = "HL"):
     return [s for s in segs if s[1] != s[2]]  # drop zero-length links (coincident joints)
 
 
-def draw_legs(panels, path, leg: str = "HL") -> None:
-    """One panel per (title, robot, p_initial, p_optimized): initial dashed grey, optimized solid."""
+def draw_legs(panels, path, leg="HL") -> None:
+    """One panel per (title, robot, p_initial, p_optimized): initial dashed grey, optimized solid;
+    `leg` names the leg drawn, or one leg per panel. `path`: a file name or a binary file object."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     fig, axes = plt.subplots(1, len(panels), figsize=(3.2 * len(panels), 4.2), squeeze=False)
-    for ax, (title, robot, p_init, p_opt) in zip(axes[0], panels):
+    legs = [leg] * len(panels) if isinstance(leg, str) else list(leg)
+    for ax, (title, robot, p_init, p_opt), leg in zip(axes[0], panels, legs):
         lowest = 0.0
         for p, style in ((p_init, dict(color="0.6", ls="--", lw=1.5)), (p_opt, dict(color="C0", lw=2.2))):
             for _, a, b in leg_segments(robot, p, leg):
@@ -62,5 +64,5 @@ def draw_legs(panels, path, leg: str = "HL") -> None:
     axes[0][0].set_ylabel("z below hip (m)")
     axes[0][0].legend(loc="lower right", fontsize=8)
     fig.tight_layout()
-    fig.savefig(path, dpi=130)
+    fig.savefig(path, dpi=130, format="png")
     plt.close(fig)

@@ -19,14 +19,20 @@ from ..validate.model import ValidationError
 
 
 def stride_integrands(result: ValidationResult, gait: GaitConfig | None = None) -> dict:
-    """Per-step integrands of every metric over the last whole stride after the velocity ramp.
+    """Per-step integrands of every metric over the last whole stride of a MuJoCo validation run."""
+    tr = result.traces
+    return integrands_over_stride(tr.t, tr.u, tr.tau, result.actuated_dofs, result.gait if gait is None else gait,
+                                  f"{result.robot}{' (it fell)' if result.fell else ''}")
+
+
+def integrands_over_stride(t, u, tau, actuated_dofs, gait: GaitConfig, who: str = "the run") -> dict:
+    """Per-step integrands of every metric over the last whole stride after the velocity ramp, of a
+    record t, u, tau (MuJoCo's trace or our simulator's trajectory).
 
     Each metric is the time mean of its integrand (metrics.integrands). phase runs 0…1 over the
     stride, whose start is on the gait's grid (settle_time + n·stride_period), so designs line up.
     """
-    gait = result.gait if gait is None else gait
-    tr = result.traces
-    t = tr.t
+    t = np.asarray(t)
     first = gait.settle_time + gait.ramp_time  # trotting at the full speed from here on
     T = gait.stride_period
     # strides sit on the gait's grid [settle + nT, settle + (n+1)T); take the last one whose
@@ -36,35 +42,40 @@ def stride_integrands(result: ValidationResult, gait: GaitConfig | None = None) 
         n -= 1
     start = gait.settle_time + n * T
     if n < 0 or start < first - 1e-9:
-        raise ValidationError(f"{result.robot}: no whole stride after t = {first:.2f} s in {len(t) * H:.2f} s "
-                              f"simulated{' (it fell)' if result.fell else ''}")
+        raise ValidationError(f"{who}: no whole stride after t = {first:.2f} s in {len(t) * H:.2f} s simulated")
     i, j = int(round(start / H)), int(round((start + T) / H))
-    parts = mt.integrands(jnp.asarray(tr.u[i:j]), jnp.asarray(tr.tau[i:j]), result.actuated_dofs)
+    parts = mt.integrands(jnp.asarray(np.asarray(u)[i:j]), jnp.asarray(np.asarray(tau)[i:j]), actuated_dofs)
     return {"t": t[i:j], "phase": (t[i:j] - start) / T, **{k: np.asarray(v) for k, v in parts.items()}}
+
+
+def stride_figure(data: Mapping[str, dict], title: str = "NOMINAL TROT in MuJoCo, one stride"):
+    """SMAV (log y), PQ, PZR integrands over one stride, one line per label (`integrands_over_stride`)."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure  # no pyplot: no global backend is touched
+
+    fig = Figure(figsize=(13, 3.8))
+    FigureCanvasAgg(fig)
+    axes = fig.subplots(1, len(mt.METRICS))
+    for ax, m in zip(axes, mt.METRICS.values()):
+        for lab, s in data.items():
+            ax.plot(s["phase"], s[m.name], label=lab, lw=1.3, ls=s.get("ls", "-"), color=s.get("color"))
+        ax.set_title(f"{m.label} integrand [{m.unit}]", fontsize=10)
+        ax.set_xlabel("stride phase")
+        ax.grid(alpha=0.3)
+    axes[0].set_yscale("log")
+    axes[0].legend(fontsize=8)
+    fig.suptitle(title)
+    fig.tight_layout()
+    return fig
 
 
 def stride_plot(results_by_label: Mapping[str, ValidationResult], out_png,
                 gait: GaitConfig | None = None) -> tuple[Path, Path]:
     """SMAV (log y), PQ, PZR integrands over one NOMINAL TROT stride, one line per design; PNG plus
     a CSV beside it (label, phase, t, smav, pq, pzr)."""
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure  # no pyplot: no global backend is touched
-
     out_png = Path(out_png)
     data = {lab: stride_integrands(r, gait) for lab, r in results_by_label.items()}
-    fig = Figure(figsize=(13, 3.8))
-    FigureCanvasAgg(fig)
-    axes = fig.subplots(1, len(mt.METRICS))
-    for ax, m in zip(axes, mt.METRICS.values()):
-        for lab, s in data.items():
-            ax.plot(s["phase"], s[m.name], label=lab, lw=1.3)
-        ax.set_title(f"{m.label} integrand [{m.unit}]", fontsize=10)
-        ax.set_xlabel("stride phase")
-        ax.grid(alpha=0.3)
-    axes[0].set_yscale("log")
-    axes[0].legend(fontsize=8)
-    fig.suptitle("NOMINAL TROT in MuJoCo, one stride")
-    fig.tight_layout()
+    fig = stride_figure(data)
     with atomic(out_png) as tmp:
         fig.savefig(tmp, dpi=130)
     out_csv = out_png.with_suffix(".csv")

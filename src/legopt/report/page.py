@@ -1,0 +1,296 @@
+"""The report as one HTML file that works offline, opened from disk: plots inlined as PNG data,
+the animation drawn on a canvas by the page's own script from inlined stick-figure frames
+(report/frames.py) — no network, no GPU, no display needed to make it.
+"""
+
+from __future__ import annotations
+
+import html
+import json
+from datetime import datetime, timezone
+
+from .. import __version__
+from ..optimize.objective import task_weights
+from ..sim import tasks as tk
+
+SECTIONS = ("status", "configuration", "comparison", "convergence", "legs", "stride", "tracking", "animation")
+
+_CSS = """
+body{font:14px/1.45 system-ui,sans-serif;margin:0 auto;max-width:1200px;padding:0 18px 40px;color:#222}
+h1{font-size:22px;margin:18px 0 4px} h2{font-size:18px;border-bottom:1px solid #ddd;padding-bottom:3px;margin-top:28px}
+h3{font-size:15px;margin:16px 0 6px} table{border-collapse:collapse;margin:6px 0} td,th{border:1px solid #ddd;padding:3px 8px}
+th{background:#f4f4f4;text-align:left} td.n{text-align:right;font-variant-numeric:tabular-nums} .own{font-weight:600}
+.better{color:#1a7f37} .worse{color:#b42318} .note{color:#555;font-size:13px} .missing{background:#fff4e5;border:1px solid #f0c36d;
+padding:6px 10px;margin:6px 0} img{max-width:100%;border:1px solid #eee} .state-finished{color:#1a7f37}
+.state-running{color:#9a6700} .state-stopped{color:#b42318} #viewer canvas{border:1px solid #ccc;background:#fbfbfb;cursor:grab;
+max-width:100%} #viewer .controls{margin:6px 0;display:flex;gap:10px;flex-wrap:wrap;align-items:center} code{background:#f4f4f4;padding:0 3px}
+"""
+
+
+def _e(x) -> str:
+    return html.escape(str(x))
+
+
+def _num(v, unit: str = "") -> str:
+    if v is None:
+        return "—"
+    if unit == "m":
+        return f"{v * 1e3:.1f} mm"
+    if unit == "rad":
+        return f"{v:.4f} rad"
+    return f"{v:.4g}"
+
+
+def _change(a, b, sense) -> str:
+    """The relative change a → b, coloured by whether it improves the metric (sense −1: larger is better)."""
+    if a is None or b is None or a == 0:
+        return ""
+    rel = (b - a) / abs(a)
+    good = rel * sense < 0
+    return f' <span class="{"better" if good else "worse"}">({rel:+.1%})</span>' if abs(rel) > 5e-4 else " (=)"
+
+
+def _status(run) -> str:
+    v = run["view"]
+    res = v.result
+    if res is not None:
+        txt = (f"{res['status']} after {res['iterations']} iterations, {res['evaluations']} evaluations "
+               f"({res['rejected']} refused), {res['elapsed_s']:.0f} s of evaluations; {_e(res['message'])}")
+    else:
+        n_ok = sum(e.get("status") == "ok" for e in v.evaluations)
+        txt = (f"{len(v.iterations)} iterations and {len(v.evaluations)} evaluations ({len(v.evaluations) - n_ok} "
+               f"refused) so far")
+    return f'<p><b>{_e(v.name)}</b>: <span class="state-{v.state}">{v.state}</span> — {txt}</p>'
+
+
+def _configuration(run) -> str:
+    v = run["view"]
+    cfg, spec = v.config, v.config.spec
+    gait = spec.gait or tk.gait_for(cfg.robot)
+    rows = [("robot", f"{cfg.robot.name} — {cfg.robot.description}" + (f" (robot file {cfg.robot.source})"
+                                                                        if cfg.robot.source else "")),
+            ("metric", spec.metric.upper()), ("initial design", cfg.init_name or "the robot's defaults"),
+            ("free parameters", ", ".join(n for n in cfg.robot.names if n not in cfg.fixed)),
+            ("fixed", ", ".join(cfg.fixed) or "none"),
+            ("tasks (weights)", ", ".join(f"{t} ({w:g})" for t, w in zip(spec.tasks, task_weights(spec)))),
+            ("horizon", f"{spec.steps} steps of {tk.H * 1e3:g} ms ({spec.steps * tk.H:.2f} s) per task"),
+            ("gait", f"stride {gait.stride_period:g} s, swing height {gait.swing_height * 1e3:g} mm, "
+                     f"Raibert gain {gait.raibert_gain:g}"),
+            ("barrier", f"κ threshold {spec.cond_threshold:g}, weight {spec.barrier_weight:g}" if spec.barrier else "off"),
+            ("optimizer", ", ".join(f"{k} {val}" for k, val in vars(cfg.options).items()))]
+    body = "".join(f"<tr><th>{_e(k)}</th><td>{_e(val)}</td></tr>" for k, val in rows)
+    return f"<h3>{_e(v.name)}</h3><table>{body}</table>"
+
+
+def _comparison(runs) -> str:
+    """Table II side by side: for every run, initial → optimized (or best so far) and the change."""
+    head = "".join(f'<th colspan="2">{_e(r["view"].name)}: {_e(r["comparison"]["labels"][0])} → '
+                   f'{_e(r["comparison"]["labels"][-1])}</th>' for r in runs)
+    quantities = []
+    for r in runs:
+        for row in r["comparison"]["rows"]:
+            if row["quantity"] not in quantities:
+                quantities.append(row["quantity"])
+    from .. import metrics as mt
+
+    body = []
+    for q in quantities:
+        cells, own = [], False
+        for r in runs:
+            row = next((x for x in r["comparison"]["rows"] if x["quantity"] == q), None)
+            if row is None:
+                cells.append('<td></td><td></td>')
+                continue
+            own |= row.get("own", False)
+            vals = row["values"]
+            a = vals[0]
+            b = vals[-1] if len(vals) > 1 else None
+            if "metric" in row:
+                ch = _change(a, b, mt.METRICS[row["metric"]].sense)
+                cells.append(f'<td class="n">{_num(a)}</td><td class="n">{_num(b)}{ch}</td>')
+            else:
+                fixed = " (fixed)" if row["fixed"] else ""
+                cells.append(f'<td class="n">{_num(a, row["unit"])}</td><td class="n">{_num(b, row["unit"])}{fixed}</td>')
+        unit = next((x["unit"] for r in runs for x in r["comparison"]["rows"] if x["quantity"] == q), "")
+        label = q if unit in ("m", "rad") else f"{q} ({unit})"
+        body.append(f'<tr class="{"own" if own else ""}"><th>{_e(label)}</th>{"".join(cells)}</tr>')
+    notes = []
+    for r in runs:
+        rel = r["comparison"]["journal_reproduced_rel"]
+        if rel is not None:
+            notes.append(f"{_e(r['view'].name)}: our simulator's {r['view'].config.spec.metric.upper()} of the "
+                         f"optimized design equals the run's journal to {rel:.1e} (relative)")
+        for d in r["designs"]:
+            for task, cause in d.falls.items():
+                notes.append(f"{_e(r['view'].name)}, {d.role} design, {task}: <b>fell in MuJoCo</b> ({_e(cause)}); "
+                             f"its MuJoCo metrics are not weighted")
+    return (f'<table><tr><th></th>{head}</tr>{"".join(body)}</table>'
+            '<p class="note">Metrics are the weighted means over the run\'s tasks (with the run\'s weights), SMAV in '
+            'N²m², PQ in W², PZR in W; bold: the metric the run optimized. Green: better, red: worse. '
+            'MuJoCo: the same planner and controller on the exported MJCF with soft contacts.</p>'
+            + "".join(f'<p class="note">{n}</p>' for n in notes))
+
+
+TRACKING_ROWS = (("height_error_max_m", "base height error, max (mm)", 1e3),
+                 ("stride_speed_error_max_m_s", "stride speed error, max (m/s)", 1.0),
+                 ("roll_pitch_max_deg", "|roll|, |pitch|, max (°)", 1.0),
+                 ("stance_height_error_max_m", "stance foot off the ground, max (mm)", 1e3),
+                 ("swing_penetration_max_m", "swing foot below the ground, max (mm)", 1e3),
+                 ("loop_residual_max_m", "closed-chain gap, max (mm)", 1e3),
+                 ("torque_max_Nm", "torque, max (N m)", 1.0))
+
+
+def _tracking_table(run) -> str:
+    """The tracking figures of every task, per design and engine (sim/tracking.py)."""
+    cols = [(d, e) for d in run["designs"] for e in ("legopt", "MuJoCo") if d.tracking[e]]
+    if not cols:
+        return ""
+    head = "".join(f"<th>{_e(d.role)}, {e}</th>" for d, e in cols)
+    body = []
+    for task in run["view"].config.spec.tasks:
+        body.append(f'<tr><th colspan="{len(cols) + 1}">{_e(task)}</th></tr>')
+        for key, label, k in TRACKING_ROWS:
+            vals = [d.tracking[e].get(task, {}).get(key) for d, e in cols]
+            if all(v is None for v in vals):
+                continue
+            cells = "".join(f'<td class="n">{"—" if v is None else f"{v * k:.3g}"}</td>' for v in vals)
+            body.append(f"<tr><td>{_e(label)}</td>{cells}</tr>")
+        falls = [f"{d.role}: {d.falls[task]}" for d, e in cols if e == "MuJoCo" and task in d.falls]
+        if falls:
+            body.append(f'<tr><td>fell in MuJoCo</td><td colspan="{len(cols)}">{_e("; ".join(falls))}</td></tr>')
+    return f"<table><tr><th></th>{head}</tr>{''.join(body)}</table>"
+
+
+def _img(uri, alt: str, cls: str) -> str:
+    return f'<img class="{cls}" alt="{_e(alt)}" src="{uri}">'
+
+
+_VIEWER_JS = r"""
+(function(){
+const data = JSON.parse(document.getElementById('anim-data').textContent);
+const runs = Object.keys(data);
+const $ = id => document.getElementById(id);
+const cv = $('anim-canvas'), g = cv.getContext('2d');
+let yaw = -0.6, pitch = 0.35, frame = 0, playing = true, last = null, drag = null;
+function fill(sel, items){ sel.innerHTML=''; items.forEach(x=>{const o=document.createElement('option');o.value=o.textContent=x;sel.appendChild(o);}); }
+fill($('anim-run'), runs);
+function tasks(){ return Object.keys(data[$('anim-run').value]); }
+function clips(){ return data[$('anim-run').value][$('anim-task').value] || {}; }
+function refreshTasks(){ fill($('anim-task'), tasks()); frame = 0; }
+refreshTasks();
+$('anim-run').onchange = refreshTasks; $('anim-task').onchange = ()=>{frame=0;};
+$('anim-play').onclick = ()=>{ playing=!playing; $('anim-play').textContent = playing?'pause':'play'; };
+const styles = {'initial':'#8a8a8a','optimized':'#1f6fb4'};
+function shown(){
+  const eng = $('anim-engine').value, c = clips(), out = [];
+  ['initial','optimized'].forEach(role=>{ const k = role+'|'+eng; if (c[k] && c[k].points.length) out.push([role,c[k]]); });
+  return out;
+}
+function nframes(){ return Math.max(1, ...shown().map(([r,c])=>c.points.length)); }
+function project(p, cx, cy, s, tx){
+  const x=(p[0]-tx)/1000, y=p[1]/1000, z=p[2]/1000;
+  const u = x*Math.cos(yaw) - y*Math.sin(yaw), d = x*Math.sin(yaw) + y*Math.cos(yaw);
+  return [cx + s*u, cy - s*(z*Math.cos(pitch) - d*Math.sin(pitch))];
+}
+function draw(){
+  const list = shown(), W = cv.width, H = cv.height;
+  g.clearRect(0,0,W,H); g.fillStyle='#fbfbfb'; g.fillRect(0,0,W,H);
+  if (!list.length){ g.fillStyle='#555'; g.font='14px sans-serif'; g.fillText('no '+$('anim-engine').value+' record of this task', 20, 30); return; }
+  const n = nframes(); frame = frame % n;
+  // camera: follows the robots' mean trunk x; scale from the first frame's height
+  let tx = 0, zmax = 0.1, cnt = 0;
+  list.forEach(([r,c])=>{ const P = c.points[Math.min(frame, c.points.length-1)]; c.trunk.forEach(i=>{tx+=P[i][0];cnt++;}); c.points[0].forEach(p=>{zmax=Math.max(zmax,p[2]/1000);}); });
+  tx /= cnt; const s = Math.min(W, H) / (3.2*zmax), cx = W/2, cy = H*0.72;
+  // ground grid (0.1 m)
+  g.strokeStyle = '#e2e2e2'; g.lineWidth = 1;
+  const step = 100, x0 = Math.round(tx/step)*step;
+  for (let k=-12;k<=12;k++){ const xa=x0+k*step;
+    let a=project([xa,-1200,0],cx,cy,s,tx), b=project([xa,1200,0],cx,cy,s,tx); g.beginPath(); g.moveTo(...a); g.lineTo(...b); g.stroke();
+    a=project([x0-1200,k*step,0],cx,cy,s,tx); b=project([x0+1200,k*step,0],cx,cy,s,tx); g.beginPath(); g.moveTo(...a); g.lineTo(...b); g.stroke(); }
+  list.forEach(([role,c], idx)=>{
+    const P = c.points[Math.min(frame, c.points.length-1)].map(p=>[p[0], p[1] + (idx - (list.length-1)/2)*700, p[2]]);
+    const pr = P.map(p=>project(p,cx,cy,s,tx));
+    g.strokeStyle = styles[role]; g.fillStyle = styles[role];
+    g.globalAlpha = 0.25; g.beginPath(); c.trunk.forEach((i,j)=>{ j?g.lineTo(...pr[i]):g.moveTo(...pr[i]); }); g.closePath(); g.fill();
+    g.globalAlpha = 1; g.lineWidth = 2.5; g.stroke();
+    g.lineWidth = 2.2; c.segments.forEach(([a,b])=>{ g.beginPath(); g.moveTo(...pr[a]); g.lineTo(...pr[b]); g.stroke(); });
+    c.feet.forEach(i=>{ g.beginPath(); g.arc(pr[i][0], pr[i][1], 3.5, 0, 2*Math.PI); g.fill(); });
+    const ended = frame >= c.points.length ? ' (its record ends at t = ' + ((c.points.length-1)*(c.every||1)*%(h)s).toFixed(2) + ' s)' : '';
+    g.font='13px sans-serif'; g.fillText(role + ended, pr[c.trunk[0]][0]-20, pr[c.trunk[0]][1]-30);
+  });
+  const every = list[0][1].every || 1;
+  $('anim-time').textContent = 't = ' + (frame*every*%(h)s).toFixed(2) + ' s';
+  $('anim-slider').max = n-1; $('anim-slider').value = frame;
+}
+$('anim-slider').oninput = e=>{ frame = +e.target.value; draw(); };
+$('anim-engine').onchange = draw;
+cv.onmousedown = e=>{ drag=[e.clientX,e.clientY,yaw,pitch]; };
+window.onmouseup = ()=>{ drag=null; };
+window.onmousemove = e=>{ if(!drag) return; yaw = drag[2] + (e.clientX-drag[0])*0.01; pitch = Math.max(-0.2, Math.min(1.4, drag[3] + (e.clientY-drag[1])*0.01)); draw(); };
+function tick(ts){
+  if (last===null) last = ts;
+  const every = shown().length ? (shown()[0][1].every||1) : 1;
+  if (playing && ts - last >= 1000*every*%(h)s){ frame = (frame+1) %% nframes(); last = ts; }
+  draw(); requestAnimationFrame(tick);
+}
+draw(); document.body.dataset.animationReady = '1';
+requestAnimationFrame(tick);
+})();
+"""
+
+
+def _viewer(runs) -> str:
+    data = {r["view"].name: r["animation"] for r in runs}
+    payload = json.dumps(data, separators=(",", ":")).replace("</", "<\\/")
+    engines = "".join(f"<option>{e}</option>" for e in ("legopt", "MuJoCo"))
+    return f"""<div id="viewer"><div class="controls">run <select id="anim-run"></select> task <select id="anim-task"></select>
+engine <select id="anim-engine">{engines}</select> <button id="anim-play">pause</button>
+<input id="anim-slider" type="range" min="0" max="0" value="0"> <span id="anim-time"></span></div>
+<canvas id="anim-canvas" width="1000" height="460"></canvas>
+<p class="note">Grey: the initial design, blue: the optimized one (side by side, the same task and engine), drawn as
+stick figures from the recorded joint angles by the robot's own kinematics; the trunk is the polygon of the hips, dots
+are the feet. Drag to turn the view. legopt: our simulator; MuJoCo: the exported MJCF under the same controller.</p>
+<script id="anim-data" type="application/json">{payload}</script>
+<script>{_VIEWER_JS.replace('%(h)s', repr(tk.H)).replace('%%', '%')}</script></div>"""
+
+
+def render(report: dict) -> str:
+    runs = report["runs"]
+    names = ", ".join(r["view"].name for r in runs)
+    missing = [m for r in runs for m in r["missing"]]
+    parts = [f"<h1>legopt report: {_e(names)}</h1>",
+             f'<p class="note">legopt {__version__}, made {datetime.now(timezone.utc):%Y-%m-%d %H:%M} UTC in '
+             f'{report["wall_s"]:.0f} s. Every figure on this page was computed from the run folders named above: the '
+             f'designs were rolled out again in our simulator{" and in MuJoCo" if report["mujoco"] else ""}.</p>',
+             '<section id="status"><h2>Status</h2>' + "".join(_status(r) for r in runs)
+             + "".join(f'<p class="missing">{_e(m)}</p>' for m in missing) + "</section>",
+             '<section id="configuration"><h2>Configuration</h2>' + "".join(_configuration(r) for r in runs) + "</section>",
+             '<section id="comparison"><h2>Initial and optimized (Table II)</h2>' + _comparison(runs) + "</section>"]
+    conv = "".join(_img(r["convergence"], f"convergence of {r['view'].name}", "figure") if r["convergence"] else
+                   f'<p class="missing">{_e(r["view"].name)}: no iteration logged yet</p>' for r in runs)
+    parts.append('<section id="convergence"><h2>Convergence</h2>' + conv +
+                 '<p class="note">Per L-BFGS iteration: the objective L (the metric plus the closed-chain barrier), the '
+                 'projected gradient in range-scaled variables (the stopping test), and the evaluations each took, '
+                 'refused trial points (a chain that cannot close, a QP that failed, a foot that left the ground) in '
+                 'red.</p></section>')
+    legs = (_img(report["fig5"], "leg drawings", "figure") if report["fig5"] else
+            '<p class="missing">no optimized design yet to draw</p>')
+    parts.append('<section id="legs"><h2>Legs at the stance pose (Fig. 5)</h2>' + legs +
+                 '<p class="note">Initial dashed grey, optimized solid blue, in the leg\'s sagittal plane, hip at the '
+                 'origin.</p></section>')
+    strides = "".join(_img(r["stride"], f"stride integrands of {r['view'].name}", "figure") if r["stride"] else
+                      f'<p class="missing">{_e(r["view"].name)}: no whole NOMINAL TROT stride to show (the task is not '
+                      f'in the run, its horizon ends before a stride, or the robot fell)</p>' for r in runs)
+    parts.append('<section id="stride"><h2>One NOMINAL TROT stride (Fig. 6)</h2>' + strides +
+                 '<p class="note">The integrands whose time means are SMAV, PQ and PZR, over the last whole stride at '
+                 'full speed; solid: our simulator, dotted: MuJoCo.</p></section>')
+    track = "".join(f'<h3>{_e(r["view"].name)}</h3>' + _img(r["tracking_png"], f"tracking of {r['view'].name}", "figure")
+                    + _tracking_table(r) for r in runs)
+    parts.append('<section id="tracking"><h2>Tracking per task</h2>' + track +
+                 '<p class="note">Base height and forward speed against the planner\'s reference (dashed), the larger '
+                 'of |roll| and |pitch|, the worst stance foot\'s height off the ground, and the largest closed-chain '
+                 'gap.</p></section>')
+    parts.append('<section id="animation"><h2>The robot moving</h2>' + _viewer(runs) + "</section>")
+    return (f'<!DOCTYPE html><html lang="en"><head><meta charset="utf-8"><title>legopt report: {_e(names)}</title>'
+            f'<meta name="viewport" content="width=device-width, initial-scale=1"><style>{_CSS}</style></head>'
+            f'<body>{"".join(parts)}</body></html>\n')

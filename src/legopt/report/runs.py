@@ -1,0 +1,89 @@
+"""What a run folder holds, for a report: finished, still running or stopped (killed), and the
+designs to show — the initial one and the optimized one, or the best accepted iterate so far.
+Read-only: a report never writes into a run folder, and never waits for a running one.
+"""
+
+from __future__ import annotations
+
+import fcntl
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from ..optimize.config import RunConfig, load_config
+from ..optimize.store import RunError, RunStore
+
+
+@dataclass(frozen=True)
+class RunView:
+    path: Path
+    name: str
+    config: RunConfig
+    state: str  # "finished", "running" (another process holds the folder) or "stopped" (killed, or not yet resumed)
+    result: dict | None  # result.json (finished runs)
+    iterations: tuple[dict, ...]  # iterations.jsonl
+    evaluations: tuple[dict, ...]  # evaluations.jsonl (the journal)
+    best: dict | None  # the iteration record shown as "optimized": the final design, or the best so far
+    missing: tuple[str, ...]  # what the report cannot show, and why
+
+    @property
+    def p_initial(self) -> np.ndarray:
+        return self.config.p0
+
+    @property
+    def p_best(self) -> np.ndarray | None:
+        if self.best is None:
+            return None
+        return np.array([self.best["params"][n] for n in self.config.robot.names])
+
+    @property
+    def best_label(self) -> str:
+        if self.state == "finished":
+            return "optimized"
+        return f"best so far (iteration {self.best['iter']})" if self.best is not None else "none yet"
+
+
+def _running(path: Path) -> bool:
+    """Another process holds the folder's lock (store.RunStore.lock): the run is going on now."""
+    lock = path / ".lock"
+    if not lock.exists():
+        return False
+    with open(lock) as f:
+        try:
+            fcntl.flock(f, fcntl.LOCK_SH | fcntl.LOCK_NB)
+        except BlockingIOError:
+            return True
+        fcntl.flock(f, fcntl.LOCK_UN)
+    return False
+
+
+def read_run(path) -> RunView:
+    """The run folder at `path` as the report shows it (a RunError if it is not a run folder)."""
+    store = RunStore.open(path)
+    cfg = load_config(store.config, str(Path(path) / "config.json"))
+    result, iters, evals = store.result, tuple(store.iterations()), tuple(store.evaluations())
+    missing = []
+    if result is not None:
+        state = "finished"
+        final = result["final"]
+        best = {**final, "iter": result["iterations"]}
+    else:
+        state = "running" if _running(store.path) else "stopped"
+        accepted = [r for r in iters if r.get("L") is not None]
+        best = min(accepted, key=lambda r: r["L"]) if accepted else None
+        how = ("is still running" if state == "running" else
+               "stopped before it finished (killed, or interrupted): `legopt optimize --resume` continues it")
+        missing.append(f"the run {how}; no result.json yet, so the design shown as optimized is "
+                       + (f"the best iterate so far (iteration {best['iter']} of {len(iters)})" if best else
+                          "missing: no iteration is logged yet"))
+    return RunView(Path(path), Path(path).resolve().name, cfg, state, result, iters, evals, best, tuple(missing))
+
+
+def read_runs(paths) -> list[RunView]:
+    views = [read_run(p) for p in paths]
+    names = [v.name for v in views]
+    dup = sorted({n for n in names if names.count(n) > 1})
+    if dup:
+        raise RunError(f"two runs are both called {dup[0]!r}: the report names runs by their folders")
+    return views
