@@ -315,7 +315,9 @@ def report(args, outputs: Outputs) -> dict:
     write_text(index, page)
     return {"out": str(index), "bytes": len(page.encode()), "sections": list(SECTIONS), "wall_time_s": data["wall_s"],
             "runs": {r["view"].name: {"state": r["view"].state, "shown_as_optimized": r["view"].best_label,
-                                      "missing": r["missing"]} for r in data["runs"]}}
+                                      "missing": r["missing"], "table": r["comparison"]["rows"],
+                                      "mujoco_falls": {d.role: d.falls for d in r["designs"]}}
+                     for r in data["runs"]}}
 
 
 def _design_file_label(path: str) -> str:
