@@ -5,7 +5,6 @@ closed chains of Dog V3 under load) are exercised; the full 508-step horizon of 
 Table II design and task is the `slow` tier.
 """
 
-import jax
 import jax.numpy as jnp
 import numpy as np
 import pytest

@@ -116,7 +116,20 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--config", default=None, help="a run file (TOML: robot, metric, init, fix, tasks, weights, steps, "
                                                    "out, [optimizer], [barrier]); the command line wins")
     p.add_argument("--resume", action="store_true", help="continue the run in --out from its journal (its config rules)")
+    p.add_argument("--starts", type=_count, default=None, metavar="K",
+                   help="multi-start: K runs from K initial designs (--out holds start-01 … start-K and starts.json)")
+    p.add_argument("--start-method", default="lhs", choices=("lhs", "perturb"),
+                   help="Latin hypercube in the bounds (default), or perturbations of --init by --start-spread")
+    p.add_argument("--start-spread", type=_positive, default=0.1, help="perturbations: a normal step of this × each range")
+    p.add_argument("--seed", type=int, default=0, help="seed of the starts (default 0)")
 
+    p = command("sweep", c.sweep, show.sweep, "many optimizations (a sweep file: a list and/or a grid of runs) on "
+                                             "worker processes or Ray; resumable; a summary table", design=False)
+    p.add_argument("file", help="sweep file (TOML)")
+    p.add_argument("--workers", type=_count, default=None, help="local worker processes (default: the file's, "
+                                                                "else the machine's cores)")
+    p.add_argument("--ray", nargs="?", const="", default=None, metavar="ADDRESS",
+                   help="run each job as a Ray task: on a local Ray, or the cluster at ADDRESS")
     p = command("table", c.table, show.table, "Table II from run folders: initial → optimized parameters, metrics",
                 design=False)
     p.add_argument("runs", nargs="+", help="run folders")

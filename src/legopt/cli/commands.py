@@ -5,14 +5,16 @@ before any work; anything a user can get wrong raises a LegoptError (one line, e
 from __future__ import annotations
 
 import dataclasses
+import json
+import os
 import time
 from pathlib import Path
 
 import numpy as np
 
-from ..designs import DEFAULT_ROBOT, get_robot, load_design, read_design_file
-from ..errors import ConfigError, DesignError
-from ..progress import first_use
+from ..designs import get_robot, load_design, read_design_file
+from ..errors import ConfigError
+from ..progress import first_use, silent
 from ..sim import tasks as tk
 from .paths import Outputs
 
@@ -178,19 +180,9 @@ def gradient(args, outputs: Outputs) -> dict:
             "warnings": warnings}
 
 
-def _initial_design(robot, init):
-    """--init FILE (a design JSON) or --init PRESET (a named initial design of the robot)."""
-    if init is None:
-        return robot.defaults(), None
-    if Path(init).is_file():
-        return load_design(robot, init).p, Path(init).stem
-    if init in robot.presets:
-        return robot.vector(robot.presets[init]), init
-    raise DesignError(f"--init {init}: no such design file, and not a preset of {robot.name} "
-                      f"(presets: {', '.join(robot.presets) or 'none'})")
-
-
 def _resume_conflicts(args, cfg) -> list[str]:
+    from ..optimize.run_file import initial_design
+
     """Command-line options that differ from the stored run's configuration (given ones only)."""
     stored = {"--robot": cfg.robot.name, "--metric": cfg.spec.metric, "--steps": cfg.spec.steps,
               "--tasks": tuple(cfg.spec.tasks), "--fix": tuple(sorted(cfg.fixed)),
@@ -201,7 +193,7 @@ def _resume_conflicts(args, cfg) -> list[str]:
     out = [f"{k} {_show(v)} (the run has {_show(stored[k])})" for k, v in given.items()
            if v is not None and v != stored[k]]
     if args.init is not None:
-        p0, _ = _initial_design(cfg.robot, args.init)
+        p0, _ = initial_design(cfg.robot, args.init)
         if not np.array_equal(p0, cfg.p0):
             out.append(f"--init {args.init} (the run started from {cfg.init_name or 'other values'})")
     return out
@@ -228,25 +220,16 @@ def _run_file(args) -> dict:
     return {"options": options, "weights": file.get("weights"), "barrier": file.get("barrier") or {}}
 
 
-def _weights(given: dict | None, tasks) -> tuple[float, ...] | None:
-    if given is None:
-        return None
-    missing, extra = [t for t in tasks if t not in given], sorted(set(given) - set(tasks))
-    if missing or extra:
-        raise ConfigError(f"[weights] must give one weight per task of the run ({', '.join(tasks)})"
-                          + (f"; missing: {', '.join(missing)}" if missing else "")
-                          + (f"; not among the run's tasks: {', '.join(extra)}" if extra else ""))
-    return tuple(float(given[t]) for t in tasks)
-
-
 def optimize(args, outputs: Outputs) -> dict:
     from ..optimize import run
-    from ..optimize.config import Options, RunConfig, load_config
-    from ..optimize.objective import ObjectiveSpec
+    from ..optimize.config import load_config
+    from ..optimize.run_file import resolve
     from ..optimize.store import RunError, RunStore
 
     progress = args.progress  # stderr, where a person watches (cli/__init__): stdout stays clean for --json
     extra = _run_file(args)
+    if args.starts:
+        return _multi_start(args, outputs, extra)
     if args.resume:
         store = RunStore.open(args.out)
         cfg = load_config(store.config, str(Path(args.out) / "config.json"))
@@ -259,17 +242,119 @@ def optimize(args, outputs: Outputs) -> dict:
                            f"{'; '.join(conflicts)}: drop them, or start a new run with another --out")
         return run.optimize(store, progress)
     out = outputs.folder(args.out, "--out")
-    robot = get_robot(args.robot or DEFAULT_ROBOT)
-    p0, init_name = _initial_design(robot, args.init)
-    tasks = tuple(tk.task(t).name for t in (args.tasks or tk.DEFAULT))
-    spec = ObjectiveSpec(metric=args.metric or "smav", steps=args.steps or tk.N, tasks=tasks,
-                         weights=_weights(extra["weights"], tasks), gait=tk.gait_for(robot), **extra["barrier"])
-    options = Options(**extra["options"])
-    cfg = RunConfig(robot, p0, spec, tuple(args.fix or ()), options, init_name)
+    cfg = resolve({**extra, **{k: getattr(args, k) for k in ("robot", "metric", "init", "fix", "tasks", "steps")}})
+    spec = cfg.spec
     run.check(cfg)  # refusals first: a refused run prints one line and nothing else
-    progress(f"optimizing {robot.name} ({init_name or 'defaults'}) for {spec.metric.upper()}, "
+    progress(f"optimizing {cfg.robot.name} ({cfg.init_name or 'defaults'}) for {spec.metric.upper()}, "
              f"{len(spec.tasks)} tasks × {spec.steps} steps, fixed: {', '.join(cfg.fixed) or 'none'} → {args.out}")
     return run.start(out, cfg, progress)
+
+
+STARTS = "starts.json"
+
+
+def _multi_start(args, outputs: Outputs, extra: dict) -> dict:
+    """--starts K: K runs from drawn initial designs (optimize/starts.py), on worker processes, into
+    --out/start-01 …; starts.json keeps the starts (a resume redraws nothing) and the optima's spread."""
+    from ..files import strict, write_text
+    from ..optimize import run
+    from ..optimize.objective import make_objective
+    from ..optimize.run_file import resolve
+    from ..optimize.starts import draw_starts, spread_of
+    from ..optimize.store import RunError
+    from ..optimize.sweep import Job, run_sweep
+
+    entries = {**extra, **{k: getattr(args, k) for k in ("robot", "metric", "init", "fix", "tasks", "steps")}}
+    cfg = resolve(entries)
+    folder = Path(args.out)
+    index = folder / STARTS
+    if index.exists():
+        if not args.resume:
+            raise RunError(f"{folder} already holds a multi-start; pass --resume to continue it, or choose another --out")
+        saved = json.loads(index.read_text())
+        if saved["k"] != args.starts:
+            raise RunError(f"--starts {args.starts}, but {folder} holds {saved['k']} starts: drop it, or use another --out")
+        starts = [np.array([s["initial"][n] for n in cfg.robot.names]) for s in saved["starts"]]
+        refused = saved["refused"]
+    else:
+        if args.resume:
+            raise RunError(f"{folder} holds no multi-start ({STARTS}) to resume")
+        outputs.folder(folder, "--out")
+        if folder.exists() and any(folder.iterdir()):
+            raise RunError(f"{folder} already exists and is not empty; choose another --out")
+        run.check(cfg)
+        obj = make_objective(cfg.robot, cfg.spec, cfg.p0, cfg.fixed)
+        with first_use(args.progress, f"{args.starts} starts drawn and screened in batched rollouts"):
+            starts, refused = draw_starts(obj, args.starts, args.start_method, args.seed, args.start_spread,
+                                          (cfg.options.max_loop_gap, cfg.options.max_stance_error))
+        folder.mkdir(exist_ok=True)
+    names = [f"start-{i + 1:02d}" for i in range(len(starts))]
+    jobs = []
+    for name, p in zip(names, starts):
+        design = folder / f"{name}.design.json"
+        params = {n: float(v) for n, v in zip(cfg.robot.names, p)}
+        write_text(design, json.dumps({"robot": cfg.robot.name, "params": params}, indent=2) + "\n")
+        jobs.append(Job(name, {**entries, "init": str(design)}, str(folder / name)))
+    summary = {"k": len(starts), "method": args.start_method, "seed": args.seed, "spread_parameter": args.start_spread,
+               "refused": refused, "starts": [{"name": n, "initial": dict(zip(cfg.robot.names, map(float, p)))}
+                                              for n, p in zip(names, starts)]}
+    write_text(index, json.dumps(strict(summary), indent=2) + "\n")
+    args.progress(f"{len(jobs)} starts ({refused['stance']} stances and {refused['rollout']} rollouts refused and "
+                  f"redrawn) → {folder}")
+    done = run_sweep(jobs, None, args.progress is not silent)
+    for s, d in zip(summary["starts"], done):
+        s["status"] = d["status"]
+        if "result" in d:
+            r = d["result"]
+            s.update(run_status=r["status"], iterations=r["iterations"], L0=r["initial"]["L"], L=r["final"]["L"],
+                     final=r["final"]["params"])
+        else:
+            s["error"] = d["error"]
+    summary["spread"] = spread_of(s.get("L") for s in summary["starts"])
+    ok = [s for s in summary["starts"] if "L" in s]
+    summary["best"] = min(ok, key=lambda s: s["L"])["name"] if ok else None
+    write_text(index, json.dumps(strict(summary), indent=2) + "\n")
+    failed = [s for s in summary["starts"] if s["status"] == "failed"]
+    if failed:
+        raise RunError(f"{len(failed)} of {len(done)} starts failed ({'; '.join(s['name'] + ': ' + s['error'] for s in failed)}); "
+                       f"the others are in {folder}")
+    return {"out": str(folder), "metric": cfg.spec.metric, **summary}
+
+
+def sweep(args, outputs: Outputs) -> dict:
+    from ..files import write_text
+    from ..optimize.store import RunError
+    from ..optimize.sweep import read_sweep, run_sweep
+    from ..report.table import format_table, run_column
+
+    jobs, out, workers = read_sweep(args.file)
+    folder = outputs.folder(out, "the sweep's out")
+    folder.mkdir(exist_ok=True)
+    watched = args.progress is not silent
+    args.progress(f"sweep {args.file}: {len(jobs)} jobs → {out} "
+                  + (f"on Ray{' at ' + args.ray if args.ray else ' (local)'}" if args.ray is not None
+                     else f"on {min(args.workers or workers or os.cpu_count() or 1, len(jobs))} worker processes"))
+    t0 = time.perf_counter()
+    done = run_sweep(jobs, args.workers or workers, watched, args.ray or None, args.ray is not None)
+    wall = time.perf_counter() - t0
+    finished = [d for d in done if d["status"] == "finished"]
+    cols = [run_column(d["out"]) for d in finished]
+    summary = {"file": str(args.file), "out": out, "wall_time_s": wall, "jobs": [
+        {k: d.get(k) for k in ("name", "out", "status", "error")}
+        | ({"iterations": d["result"]["iterations"], "run_status": d["result"]["status"],
+            "initial": d["result"]["initial"], "final": d["result"]["final"]} if "result" in d else {})
+        for d in done]}
+    if cols:
+        write_text(folder / "table.txt", format_table(cols))
+        write_text(folder / "table.csv", format_table(cols, "csv"))
+    from ..files import strict
+
+    write_text(folder / "sweep.json", json.dumps(strict(summary), indent=2, allow_nan=False) + "\n")
+    failed = [d for d in done if d["status"] == "failed"]
+    if failed:
+        which = "; ".join(f"{d['name']}: {d['error']}" for d in failed)
+        raise RunError(f"{len(failed)} of {len(done)} jobs failed ({which}); the others' runs and the table are in {out}")
+    return {**summary, "columns": cols}
 
 
 def table(args, outputs: Outputs) -> dict:

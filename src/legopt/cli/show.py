@@ -83,6 +83,8 @@ def gradient(d: dict):
 
 
 def optimize(d: dict):
+    if "starts" in d:  # --starts K
+        return optimize_starts(d)
     print(f"{d['robot']} {d['metric'].upper()}: {d['status']} ({d['message']}) after {d['iterations']} iterations, "
           f"{d['evaluations']} evaluations ({d['rejected']} rejected), {d['elapsed_s']:.0f} s")
     for name in d["final"]["params"]:
@@ -130,3 +132,27 @@ def report(d: dict):
         for m in r["missing"]:
             print(f"  missing: {m}")
     print(f"report: {d['out']} ({d['bytes'] / 1e6:.1f} MB, {d['wall_time_s']:.0f} s)")
+
+
+def optimize_starts(d: dict):
+    print(f"{d['k']} starts ({d['method']}, seed {d['seed']}; refused and redrawn: {d['refused']['stance']} stances, "
+          f"{d['refused']['rollout']} rollouts), {d['metric'].upper()}:")
+    for s in d["starts"]:
+        tail = (f"L {s['L0']:.6g} → {s['L']:.6g}  {s['run_status']} after {s['iterations']} iterations"
+                if "L" in s else s.get("error", ""))
+        print(f"  {s['name']}{' (best)' if s['name'] == d['best'] else ''}  {tail}")
+    sp = d["spread"]
+    if sp:
+        print(f"optima: best {sp['best']:.6g}, median {sp['median']:.6g}, worst {sp['worst']:.6g} "
+              f"(range {sp['relative_range']:.1%} of the best) → {d['out']}")
+
+
+def sweep(d: dict):
+    for j in d["jobs"]:
+        extra = f"{j['run_status']} after {j['iterations']} iterations" if j["status"] == "finished" else j["error"]
+        print(f"{j['name']:24s} {j['status']:9s} {extra}")
+    if d["columns"]:
+        from ..report.table import format_table
+
+        print(format_table(d["columns"]), end="")
+    print(f"{len(d['jobs'])} jobs in {d['wall_time_s']:.0f} s → {d['out']} (table.txt, table.csv, sweep.json)")

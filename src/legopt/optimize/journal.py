@@ -41,7 +41,7 @@ def _finite(v):
     return float(v) if v is not None and math.isfinite(v) else None
 
 
-def _rejection(aux: dict, value: float, grad, limits) -> str | None:
+def rejection(aux: dict, value: float, grad, limits) -> str | None:
     if not (np.isfinite(value) and np.all(np.isfinite(grad))):
         return "non-finite objective or gradient"
     if not converged(aux["qp_primal_max"], aux["qp_dual_max"]):
@@ -89,7 +89,7 @@ class Journal:
                "params": {n: float(v) for n, v in zip(self.obj.robot.names, np.asarray(self.obj.full(x)))}}
         try:
             value, aux, grad = self.obj.value_and_grad(x, self.mode)
-            reason = _rejection(aux, value, grad, self.limits)
+            reason = rejection(aux, value, grad, self.limits)
         except InfeasibleDesignError as e:
             value, aux, grad, reason = None, {}, None, str(e)
         if reason:  # strict JSON: a refused point's figures are null, and the reason says why

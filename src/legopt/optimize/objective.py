@@ -99,11 +99,15 @@ def design_losses(robot: Robot, spec: ObjectiveSpec, p, guess, s0: bool = True):
     `s0=False` cuts the initial-state sensitivity (x0 treated as a constant): only for
     showing that eq. 9 matters.
     """
-    topo = robot.topology
     gait = tk.gait_for(robot) if spec.gait is None else spec.gait
     x0 = None if s0 else jax.lax.stop_gradient(initial_state(robot, p, guess)[0])
     sim = lambda ref: simulate(robot, p, guess, ref, spec.steps, spec.wbc, gait, x0=x0)  # noqa: E731
-    trajs = jax.vmap(sim)(tk.reference(spec.tasks, robot))
+    return losses_of(robot, spec, jax.vmap(sim)(tk.reference(spec.tasks, robot)))
+
+
+def losses_of(robot: Robot, spec: ObjectiveSpec, trajs):
+    """design_losses from the rollouts of the spec's tasks (Trajectory fields with a leading task axis)."""
+    topo = robot.topology
     w = jnp.array(task_weights(spec))
     w = w / jnp.sum(w)
     names = tuple(mt.METRICS)
@@ -125,6 +129,23 @@ def design_losses(robot: Robot, spec: ObjectiveSpec, p, guess, s0: bool = True):
     sense = jnp.array([mt.METRICS[n].sense for n in names])
     scale = jnp.array([mt.METRICS[n].scale for n in names])
     return sense * weighted + scale * barrier, aux
+
+
+def batch_losses(robot: Robot, spec: ObjectiveSpec, P, guesses):
+    """design_losses of B designs P (B, n_p) at once, as (B, n_metrics) losses and aux of (B,) arrays.
+
+    The rollouts run on one flat vmap axis of the B·T (design, task) pairs: a vmap over designs of
+    the vmap over tasks, under grad, crashes XLA's compiler (algebraic simplifier RET_CHECK, measured
+    on jax 0.10; issue 19), and one axis is what batches best anyway.
+    """
+    gait = tk.gait_for(robot) if spec.gait is None else spec.gait
+    B, T = P.shape[0], len(spec.tasks)
+    refs = tk.reference(spec.tasks, robot)
+    flat_refs = jax.tree_util.tree_map(lambda a: jnp.tile(a, B), refs)  # pair i = (design i // T, task i % T)
+    trajs = jax.vmap(lambda p, g, ref: simulate(robot, p, g, ref, spec.steps, spec.wbc, gait))(
+        jnp.repeat(P, T, axis=0), jnp.repeat(guesses, T, axis=0), flat_refs)
+    per_design = jax.tree_util.tree_map(lambda a: a.reshape(B, T, *a.shape[1:]), trajs)
+    return jax.vmap(lambda tr: losses_of(robot, spec, tr))(per_design)
 
 
 def stance_height_error(trajs):
@@ -154,6 +175,21 @@ def _weighted(robot, spec, p, w, guess):
 
 _value = jax.jit(_weighted, static_argnums=(0, 1))
 _value_and_grad = jax.jit(jax.value_and_grad(_weighted, argnums=2, has_aux=True), static_argnums=(0, 1))
+
+
+def _batch_weighted(robot, spec, P, w, guesses):
+    losses, aux = batch_losses(robot, spec, P, guesses)
+    return losses @ w, aux
+
+
+def _batch_summed(robot, spec, P, w, guesses):
+    # the designs are independent, so the gradient of the sum holds each design's own gradient
+    values, aux = _batch_weighted(robot, spec, P, w, guesses)
+    return jnp.sum(values), (values, aux)
+
+
+_batch_value = jax.jit(_batch_weighted, static_argnums=(0, 1))
+_batch_value_and_grad = jax.jit(jax.value_and_grad(_batch_summed, argnums=2, has_aux=True), static_argnums=(0, 1))
 
 
 @partial(jax.jit, static_argnums=(0, 1))
@@ -253,6 +289,43 @@ class Objective:
         else:
             raise ConfigError(f"unknown gradient mode {mode!r}; valid: {', '.join(MODES)}")
         return float(val), {k: float(v) for k, v in aux.items()}, np.asarray(g)
+
+
+    def many(self, X, grad: bool = False) -> list[dict]:
+        """L of every row of X (B, n_free) in one batched rollout (`batch_losses`), and with `grad`
+        dL/dx of each by one reverse sweep. Each row gets {"L", "aux"(, "grad")}, or {"error"} for a
+        design the model refuses at its stance (it does not stop the others)."""
+        from ..errors import InfeasibleDesignError
+
+        X = np.atleast_2d(np.asarray(X, dtype=float))
+        rows, errors = [], {}
+        for i, x in enumerate(X):
+            try:
+                rows.append((np.asarray(self.full(x)), np.asarray(self.guess(x))))
+            except InfeasibleDesignError as e:
+                errors[i] = str(e)
+                rows.append(None)
+        ok = [r for r in rows if r is not None]
+        if not ok:
+            return [{"error": errors[i]} for i in range(len(X))]
+        rows = [r if r is not None else ok[0] for r in rows]  # a stand-in keeps the batch's shape
+        P, G = jnp.asarray(np.stack([r[0] for r in rows])), jnp.asarray(np.stack([r[1] for r in rows]))
+        if grad:
+            (_, (vals, aux)), g = _batch_value_and_grad(self.robot, self._spec, P, self._w, G)
+            g = np.asarray(g)[:, self._free_idx]
+        else:
+            vals, aux = _batch_value(self.robot, self._spec, P, self._w, G)
+        vals, aux = np.asarray(vals), {k: np.asarray(v) for k, v in aux.items()}
+        out = []
+        for i in range(len(X)):
+            if i in errors:
+                out.append({"error": errors[i]})
+                continue
+            rec = {"L": float(vals[i]), "aux": {k: float(v[i]) for k, v in aux.items()}}
+            if grad:
+                rec["grad"] = g[i]
+            out.append(rec)
+        return out
 
 
 def make_objective(robot: Robot, spec: ObjectiveSpec, p, fixed=()) -> Objective:

@@ -30,9 +30,11 @@ import math
 import os
 from pathlib import Path
 
-from ..errors import ConfigError
+from ..errors import ConfigError, DesignError
 from ..files import read_toml
-from .config import Options
+from ..sim import tasks as tk
+from .config import Options, RunConfig
+from .objective import ObjectiveSpec
 
 TOP = {"robot": str, "metric": str, "init": str, "fix": list, "tasks": list, "steps": int, "out": str,
        "weights": dict, "optimizer": dict, "barrier": dict}
@@ -61,15 +63,17 @@ def _unknown(table: dict, valid, where: str):
 
 
 def read_run_file(path) -> dict:
-    """The run file at `path` as the optimize command's options (None: not given), paths resolved
-    against the file's folder; 'options' and 'barrier' as keyword arguments of Options / ObjectiveSpec."""
+    """The run file at `path` as the optimize command's options (`parse`)."""
     path = Path(path)
-    data = read_toml(path, "--config", ConfigError)
-    where = str(path)
-    _unknown(data, TOP, where)
+    return parse(read_toml(path, "--config", ConfigError), path.parent, str(path))
+
+
+def parse(data: dict, here: Path, where: str, keys=TOP) -> dict:
+    """A run file's table as the optimize command's options (None: not given), paths resolved against
+    the folder `here`; 'options' and 'barrier' as keyword arguments of Options / ObjectiveSpec."""
+    _unknown(data, keys, where)
     for k, v in data.items():
-        _typed(v, TOP[k], f"{where}: {k}")
-    here = path.parent
+        _typed(v, keys[k], f"{where}: {k}")
 
     def rel(v):  # a path relative to the run file; a built-in name or preset stays as it is
         return os.path.normpath(here / v) if (here / v).exists() or v.endswith((".toml", ".json")) else v
@@ -99,3 +103,43 @@ def read_run_file(path) -> dict:
     _unknown(bar, BARRIER, f"{where}: [barrier]")
     out["barrier"] = {BARRIER[k][0]: _typed(v, BARRIER[k][1], f"{where}: barrier.{k}") for k, v in bar.items()}
     return out
+
+
+def initial_design(robot, init):
+    """init: a design file (JSON) or a preset name of the robot; None: the robot's defaults. (p0, its name)."""
+    from ..designs import load_design
+
+    if init is None:
+        return robot.defaults(), None
+    if Path(init).is_file():
+        return load_design(robot, init).p, Path(init).stem
+    if init in robot.presets:
+        return robot.vector(robot.presets[init]), init
+    raise DesignError(f"--init {init}: no such design file, and not a preset of {robot.name} "
+                      f"(presets: {', '.join(robot.presets) or 'none'})")
+
+
+def _weights(given: dict | None, tasks) -> tuple[float, ...] | None:
+    if given is None:
+        return None
+    missing, extra = [t for t in tasks if t not in given], sorted(set(given) - set(tasks))
+    if missing or extra:
+        raise ConfigError(f"[weights] must give one weight per task of the run ({', '.join(tasks)})"
+                          + (f"; missing: {', '.join(missing)}" if missing else "")
+                          + (f"; not among the run's tasks: {', '.join(extra)}" if extra else ""))
+    return tuple(float(given[t]) for t in tasks)
+
+
+def resolve(entries: dict) -> RunConfig:
+    """The RunConfig of a run file's options (`parse`, merged with the command line's), every value
+    checked; what is not given takes its default (the default robot, SMAV, Table I, 508 steps)."""
+    from ..designs import DEFAULT_ROBOT, get_robot
+
+    robot = get_robot(entries.get("robot") or DEFAULT_ROBOT)
+    p0, init_name = initial_design(robot, entries.get("init"))
+    tasks = tuple(tk.task(t).name for t in (entries.get("tasks") or tk.DEFAULT))
+    spec = ObjectiveSpec(metric=entries.get("metric") or "smav", steps=entries.get("steps") or tk.N, tasks=tasks,
+                         weights=_weights(entries.get("weights"), tasks), gait=tk.gait_for(robot),
+                         **(entries.get("barrier") or {}))
+    options = Options(**(entries.get("options") or {}))
+    return RunConfig(robot, p0, spec, tuple(entries.get("fix") or ()), options, init_name)

@@ -14,7 +14,6 @@ from __future__ import annotations
 import base64
 import io
 import time
-from pathlib import Path
 
 import jax
 import numpy as np

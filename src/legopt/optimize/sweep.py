@@ -1,0 +1,160 @@
+"""`legopt sweep sweep.toml`: many optimizations into one results folder, on worker processes.
+
+    out = "../runs/table2"          # one run folder per job inside (relative to this file)
+    workers = 2                     # processes (default: the machine's cores)
+
+    [defaults]                      # any key of a run file (run_file.py), for every job
+    steps = 508
+
+    [[run]]                         # a job: run-file keys, and its folder's name
+    name = "V2-femur-SMAV"
+    robot = "dog-v2-femur"
+    metric = "smav"
+
+    [grid]                          # and/or: every combination of these lists is a job,
+    robot = ["dog-v3"]              # named by its values (e.g. dog-v3_pzr_V3-PZR+)
+    metric = ["smav", "pzr"]
+    init = ["V3-SMAV+", "V3-PZR+"]
+    fix = [["a2", "xi"]]
+
+Resumable like a single run: a job whose folder holds a finished run is kept, one that was
+interrupted is resumed from its journal, a folder holding a different run is refused. Jobs run in
+separate processes (two CPU devices in one process deadlock in XLA's runtime: docs/performance.md),
+each process compiling once per (robot, horizon) and keeping its compilations for its next job;
+the results equal those of the same runs made one by one (L-BFGS-B and the rollouts are
+deterministic). A job that fails is reported, and the others' results stay.
+"""
+
+from __future__ import annotations
+
+import itertools
+import json
+import os
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+
+from ..errors import ConfigError, LegoptError
+from ..files import read_toml
+from . import run_file
+
+
+@dataclass(frozen=True)
+class Job:
+    name: str
+    entries: dict  # run-file options (run_file.parse), paths resolved
+    out: str  # its run folder
+
+
+SWEEP_KEYS = {"out": str, "workers": int, "defaults": dict, "run": list, "grid": dict}
+_JOB_KEYS = {k: v for k, v in run_file.TOP.items() if k != "out"}
+
+
+def _label(value) -> str:
+    if isinstance(value, list):
+        return "fix-" + "-".join(value) if value else "free"
+    return Path(str(value)).stem if str(value).endswith((".toml", ".json")) else str(value)
+
+
+def read_sweep(path) -> tuple[list[Job], str, int | None]:
+    """The jobs of a sweep file, its results folder and its worker count (None: the cores)."""
+    path = Path(path)
+    data = read_toml(path, "sweep file", ConfigError)
+    where = str(path)
+    run_file._unknown(data, SWEEP_KEYS, where)
+    for k, v in data.items():
+        run_file._typed(v, SWEEP_KEYS[k], f"{where}: {k}")
+    if "out" not in data:
+        raise ConfigError(f"{where}: needs out = the folder of the sweep's run folders")
+    workers = data.get("workers")
+    if workers is not None and workers < 1:
+        raise ConfigError(f"{where}: workers must be ≥ 1, got {workers}")
+    here, out = path.parent, os.path.normpath(path.parent / data["out"])
+    defaults = data.get("defaults", {})
+    run_file.parse(defaults, here, f"{where}: [defaults]", _JOB_KEYS)  # checked alone too
+    raw: list[tuple[str, dict, str]] = []
+    for i, job in enumerate(data.get("run", [])):
+        w = f"{where}: run {i + 1}"
+        if not isinstance(job, dict) or "name" not in job:
+            raise ConfigError(f"{w}: each [[run]] needs a name (its run folder)")
+        raw.append((str(job["name"]), {k: v for k, v in job.items() if k != "name"}, w))
+    grid = data.get("grid", {})
+    for k, v in grid.items():
+        if k not in _JOB_KEYS:
+            run_file._unknown({k: v}, _JOB_KEYS, f"{where}: [grid]")
+        if not isinstance(v, list) or not v:
+            raise ConfigError(f"{where}: grid.{k} must be a non-empty list of values")
+    if grid:
+        keys = list(grid)
+        for values in itertools.product(*(grid[k] for k in keys)):
+            combo = dict(zip(keys, values))
+            raw.append(("_".join(_label(combo[k]) for k in keys), combo, f"{where}: grid {combo}"))
+    if not raw:
+        raise ConfigError(f"{where}: no job: give [[run]] entries or a [grid]")
+    names = [n for n, _, _ in raw]
+    dup = sorted({n for n in names if names.count(n) > 1})
+    if dup:
+        raise ConfigError(f"{where}: two jobs are both called {dup[0]!r}")
+    jobs = []
+    for name, table, w in raw:
+        entries = run_file.parse({**defaults, **table}, here, w, _JOB_KEYS)
+        run_file.resolve(entries)  # every job is checked before any runs
+        jobs.append(Job(name, entries, os.path.join(out, name)))
+    return jobs, out, workers
+
+
+def run_job(job: Job, progress: bool = False) -> dict:
+    """One job, in whichever process runs it: start, resume or keep its run folder. Returns
+    {"name", "out", "status": finished | failed, "result" or "error"}."""
+    from . import run
+    from .config import load_config, run_config
+    from .store import RunStore
+
+    say = (lambda m: print(f"[{job.name}] {m}", file=sys.stderr, flush=True)) if progress else (lambda m: None)
+    try:
+        cfg = run_file.resolve(job.entries)
+        folder = Path(job.out)
+        if (folder / "config.json").exists():
+            store = RunStore.open(folder)
+            # compared as this version writes them (a folder of an earlier version has fewer keys)
+            stored = load_config(store.config, str(folder / "config.json"))
+            mine, theirs = (json.dumps({k: v for k, v in run_config(c, folder).items() if k != "legopt_version"},
+                                       sort_keys=True) for c in (cfg, stored))
+            if mine != theirs:
+                raise ConfigError(f"{folder} holds a different run than this job; move it, or rename the job")
+            result = run.optimize(store, say)
+        else:
+            result = run.start(folder, cfg, say)
+        return {"name": job.name, "out": job.out, "status": "finished", "result": result}
+    except LegoptError as e:
+        return {"name": job.name, "out": job.out, "status": "failed", "error": str(e)}
+
+
+def run_sweep(jobs: list[Job], workers: int | None = None, progress: bool = False, ray_address=None,
+              use_ray: bool = False) -> list[dict]:
+    """Every job, on `workers` local processes (or as Ray tasks), in the order given."""
+    if use_ray:
+        return _on_ray(jobs, progress, ray_address)
+    workers = max(1, min(workers or os.cpu_count() or 1, len(jobs)))
+    if workers == 1:
+        return [run_job(j, progress) for j in jobs]
+    import multiprocessing as mp
+    from concurrent.futures import ProcessPoolExecutor
+
+    # spawn: a forked child would inherit XLA's threads mid-flight
+    with ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn")) as pool:
+        return list(pool.map(run_job, jobs, [progress] * len(jobs)))
+
+
+def _on_ray(jobs, progress, address):
+    try:
+        import ray
+    except ImportError:
+        raise ConfigError("--ray needs Ray: pip install 'legopt[ray]'") from None
+    ray.init(address=address, ignore_reinit_error=True, log_to_driver=progress,
+             include_dashboard=False)
+    remote = ray.remote(num_cpus=1)(run_job)
+    try:
+        return ray.get([remote.remote(j, progress) for j in jobs])
+    finally:
+        ray.shutdown()
