@@ -112,6 +112,8 @@ def build_parser() -> argparse.ArgumentParser:
     task_list(p)
     p.add_argument("--max-iter", type=_count, default=None, help="default 40")
     p.add_argument("--mode", default=None, choices=list(MODES), help="gradient mode (default reverse)")
+    p.add_argument("--task-workers", type=_count, default=None,
+                   help="worker processes sharing each evaluation's tasks (reverse mode; default 1)")
     p.add_argument("--out", default=None, help="run folder (config, journal, iteration log, final design + MJCF)")
     p.add_argument("--config", default=None, help="a run file (TOML: robot, metric, init, fix, tasks, weights, steps, "
                                                    "out, [optimizer], [barrier]); the command line wins")

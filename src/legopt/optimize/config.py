@@ -44,11 +44,14 @@ class Options:
     max_loop_gap: float | None = 1e-4
     max_stance_error: float | None = 1e-4
     mode: str = "reverse"  # gradient mode (the adjoint: one backward sweep for any n_p)
+    # worker processes that share one evaluation's tasks (reverse mode; optimize/split.py): the
+    # value and gradient of one design on both cores. 1: in this process
+    task_workers: int = 1
 
     def __post_init__(self):
         if self.mode not in MODES:
             raise ConfigError(f"unknown gradient mode {self.mode!r}; valid: {', '.join(MODES)}")
-        for name in ("max_iter", "maxcor", "maxls", "max_restarts"):
+        for name in ("max_iter", "maxcor", "maxls", "max_restarts", "task_workers"):
             v = getattr(self, name)
             if isinstance(v, bool) or not isinstance(v, int) or v < (0 if name == "max_restarts" else 1):
                 raise ConfigError(f"{name} must be a whole number ≥ {0 if name == 'max_restarts' else 1}, got {v!r}")

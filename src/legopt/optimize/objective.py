@@ -177,6 +177,20 @@ _value = jax.jit(_weighted, static_argnums=(0, 1))
 _value_and_grad = jax.jit(jax.value_and_grad(_weighted, argnums=2, has_aux=True), static_argnums=(0, 1))
 
 
+def _part_weighted(robot, spec, p, w, guess, parts):
+    # a share of L: parts = (a, b) scale the weighted metrics and the barrier of these tasks, so
+    # that shares over a partition of the tasks sum to L (optimize/split.py)
+    _, aux = design_losses(robot, spec, p, guess)
+    names = tuple(mt.METRICS)
+    sense = jnp.array([mt.METRICS[n].sense for n in names])
+    scale = jnp.array([mt.METRICS[n].scale for n in names])
+    weighted = jnp.stack([aux[n] for n in names])
+    return w @ (parts[0] * sense * weighted + parts[1] * scale * aux["barrier"]), aux
+
+
+_part_value_and_grad = jax.jit(jax.value_and_grad(_part_weighted, argnums=2, has_aux=True), static_argnums=(0, 1))
+
+
 def _batch_weighted(robot, spec, P, w, guesses):
     losses, aux = batch_losses(robot, spec, P, guesses)
     return losses @ w, aux

@@ -53,6 +53,18 @@ def optimize(store: RunStore, progress=print, objective=None) -> dict:
 def _optimize(store: RunStore, progress, objective) -> dict:
     cfg = load_config(store.config, str(store.path / "config.json"))
     obj = objective if objective is not None else make_objective(cfg.robot, cfg.spec, cfg.p0, cfg.fixed)
+    if objective is None and cfg.options.task_workers > 1:
+        from .split import SplitObjective
+
+        obj = SplitObjective(obj, cfg.options.task_workers)
+        try:
+            return _run(store, cfg, obj, progress)
+        finally:
+            obj.close()
+    return _run(store, cfg, obj, progress)
+
+
+def _run(store: RunStore, cfg, obj, progress) -> dict:
     store.repair()  # a kill may have torn the last journal line
     fun = Journal(obj, cfg.options.mode, store, progress, cfg.options.refused_step,
                   (cfg.options.max_loop_gap, cfg.options.max_stance_error))

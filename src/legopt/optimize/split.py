@@ -1,0 +1,130 @@
+"""One evaluation's tasks split across worker processes: L and its reverse gradient of one design
+on both cores (`Options.task_workers`).
+
+L = Σ_t w_t loss_t / Σ_t w_t + scale · barrier, the barrier a mean over all tasks' steps and
+loops. Over a partition of the tasks into groups g, each worker rolls out its group and returns
+its share (W_g/W) · metrics_g + (T_g/T) · scale · barrier_g (objective._part_weighted) and that
+share's gradient; the shares and gradients add up to L and ∇L, the maxima in aux (QP residuals,
+κ, loop gaps) are the maxima over the groups. Processes, not threads or devices: two CPU devices
+in one process deadlock in XLA's runtime (docs/performance.md). The workers are spawned once and
+keep their compilations; the sum differs from the one-process L by round-off (1.6e-13 relative
+at paper:V3-PZR over 4 × 508 steps: a two-task vmap compiles to other instructions than a four-task one).
+"""
+
+from __future__ import annotations
+
+import multiprocessing as mp
+
+import numpy as np
+
+from .. import metrics as mt
+
+_MAX_KEYS = ("cond_max", "qp_primal_max", "qp_dual_max", "loop_residual_max", "joint_range_violation_max",
+             "stance_height_error_max")
+
+
+def groups(tasks, n: int) -> list[tuple[str, ...]]:
+    """The tasks in n groups of near-equal size, in order."""
+    n = max(1, min(n, len(tasks)))
+    k, r = divmod(len(tasks), n)
+    out, i = [], 0
+    for g in range(n):
+        m = k + (g < r)
+        out.append(tuple(tasks[i:i + m]))
+        i += m
+    return out
+
+
+def _worker(conn, robot_key, spec, tasks, parts):
+    import jax.numpy as jnp
+
+    import legopt  # noqa: F401  (x64, the compile cache)
+    from dataclasses import replace
+
+    from ..designs import get_robot
+    from .objective import _part_value_and_grad, metric_weights, task_weights
+
+    robot = get_robot(robot_key)
+    weights = dict(zip(spec.tasks, task_weights(spec)))
+    sub = replace(spec, metric=next(iter(mt.METRICS)), tasks=tasks, weights=tuple(weights[t] for t in tasks))
+    w = metric_weights(spec.metric)
+    while True:
+        msg = conn.recv()
+        if msg is None:
+            return
+        p, guess = msg
+        try:
+            (val, aux), g = _part_value_and_grad(robot, sub, jnp.asarray(p), w, jnp.asarray(guess),
+                                                 jnp.asarray(parts))
+            conn.send((float(val), {k: float(v) for k, v in aux.items()}, np.asarray(g)))
+        except Exception as e:  # noqa: BLE001  (sent back: the caller raises it)
+            conn.send(e)
+
+
+class TaskSplit:
+    """L, aux and ∇L (full parameter vector) of a design, its tasks split over `n` worker processes."""
+
+    def __init__(self, robot, spec, n: int = 2):
+        from .objective import task_weights
+
+        self.spec = spec
+        weights = dict(zip(spec.tasks, task_weights(spec)))
+        W, T = sum(weights.values()), len(spec.tasks)
+        self.groups = groups(spec.tasks, n)
+        self.shares = [(sum(weights[t] for t in g) / W, len(g) / T) for g in self.groups]
+        ctx = mp.get_context("spawn")  # a forked child would inherit XLA's threads mid-flight
+        self.conns, self.procs = [], []
+        for g, parts in zip(self.groups, self.shares):
+            a, b = ctx.Pipe()
+            proc = ctx.Process(target=_worker, args=(b, robot.source or robot.name, spec, g, parts), daemon=True)
+            proc.start()
+            self.conns.append(a)
+            self.procs.append(proc)
+
+    def __call__(self, p, guess):
+        for c in self.conns:
+            c.send((np.asarray(p), np.asarray(guess)))
+        got = [c.recv() for c in self.conns]
+        for r in got:
+            if isinstance(r, Exception):
+                raise r
+        value = sum(r[0] for r in got)
+        grad = sum(r[2] for r in got)
+        aux = {k: max(r[1][k] for r in got) for k in _MAX_KEYS}
+        for k in mt.METRICS:
+            aux[k] = sum(share[0] * r[1][k] for share, r in zip(self.shares, got))
+        aux["barrier"] = sum(share[1] * r[1]["barrier"] for share, r in zip(self.shares, got))
+        return value, aux, grad
+
+    def close(self):
+        for c in self.conns:
+            try:
+                c.send(None)
+            except (BrokenPipeError, OSError):
+                pass
+        for p in self.procs:
+            p.join(timeout=5)
+            if p.is_alive():
+                p.kill()
+
+
+class SplitObjective:
+    """An Objective whose reverse-mode value_and_grad runs on a TaskSplit (everything else is the
+    objective's own): what the journal calls when `Options.task_workers` > 1."""
+
+    def __init__(self, obj, n: int):
+        self.obj, self.pool = obj, TaskSplit(obj.robot, obj.spec, n)
+
+    def __getattr__(self, name):
+        return getattr(self.obj, name)
+
+    def value_and_grad(self, x, mode: str = "reverse"):
+        if mode != "reverse":
+            return self.obj.value_and_grad(x, mode)
+        x = np.asarray(x, dtype=float)
+        guess = self.obj.guess(x)  # the host-side check first: an infeasible design is refused here
+        value, aux, g = self.pool(np.asarray(self.obj.full(x)), guess)
+        return value, aux, np.asarray(g)[self.obj._free_idx]
+
+    def close(self):
+        self.pool.close()

@@ -1,0 +1,52 @@
+"""One evaluation's tasks on two worker processes (optimize/split.py): the shares add up to the
+one-process L, aux and gradient; a design refused at its stance is refused before any worker runs;
+an optimization with --task-workers 2 runs through."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from legopt.cli import main
+from legopt.designs import get_robot
+from legopt.errors import InfeasibleDesignError
+from legopt.optimize.objective import ObjectiveSpec, make_objective
+from legopt.optimize.split import SplitObjective, groups
+
+
+def test_groups():
+    assert groups(("a", "b", "c", "d"), 2) == [("a", "b"), ("c", "d")]
+    assert groups(("a", "b", "c"), 2) == [("a", "b"), ("c",)]
+    assert groups(("a",), 4) == [("a",)]
+
+
+def test_split_equals_one_process():
+    robot = get_robot("dog-v3")
+    p = robot.vector(robot.presets["paper:V3-PZR"])
+    obj = make_objective(robot, ObjectiveSpec(metric="pzr", steps=80), p, fixed=("a2", "xi"))
+    split = SplitObjective(obj, 2)
+    try:
+        x = p[[robot.names.index(n) for n in obj.free]]
+        v1, aux1, g1 = obj.value_and_grad(x)
+        v2, aux2, g2 = split.value_and_grad(x)
+        assert abs(v2 - v1) <= 1e-11 * abs(v1)
+        assert np.abs(g2 - g1).max() <= 1e-9 * np.abs(g1).max()
+        for k, v in aux1.items():
+            assert abs(aux2[k] - v) <= 1e-11 * max(abs(v), 1.0), k  # (loop gaps ~1e-9 m: round-off is absolute)
+        bad = x.copy()
+        bad[obj.free.index("a3")] = 0.36  # the upper five-bar cannot close
+        with pytest.raises(InfeasibleDesignError):
+            split.value_and_grad(bad)
+    finally:
+        split.close()
+
+
+def test_optimize_with_task_workers(tmp_path, capsys):
+    out = tmp_path / "run"
+    assert main(["optimize", "--robot", "dog-v2-femur", "--steps", "100", "--tasks", "stand,nominal-trot",
+                 "--max-iter", "1", "--task-workers", "2", "--out", str(out), "--json"]) == 0
+    res = json.loads(capsys.readouterr().out)
+    assert res["iterations"] == 1 and res["final"]["L"] < res["initial"]["L"]
+    assert json.loads((out / "config.json").read_text())["options"]["task_workers"] == 2
