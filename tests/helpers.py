@@ -67,3 +67,11 @@ def central_difference(f, x, step):
     for e in np.eye(x.size):
         cols.append((np.asarray(f(x + step * e)) - np.asarray(f(x - step * e))) / (2 * step))
     return np.stack(cols, axis=-1)
+
+
+def assert_one_line_error(main, argv, capsys, culprit: str) -> str:
+    """`legopt argv` fails as the CLI contract says: exit code 2, one line on stderr naming `culprit`."""
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and culprit in err, err
+    return err

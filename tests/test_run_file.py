@@ -8,6 +8,7 @@ import json
 import numpy as np
 import pytest
 
+from helpers import assert_one_line_error
 from legopt.cli import main
 from legopt.designs import get_robot
 from legopt.optimize.objective import ObjectiveSpec, make_objective
@@ -60,9 +61,7 @@ def test_file_and_command_line_combine(tmp_path, capsys):
 def test_bad_run_files_are_one_line(tmp_path, capsys, text, culprit):
     f = tmp_path / "run.toml"
     f.write_text(text)
-    assert main(["optimize", "--config", str(f)]) == 2
-    err = capsys.readouterr().err
-    assert err.count("\n") == 1 and culprit in err, err
+    assert_one_line_error(main, ["optimize", "--config", str(f)], capsys, culprit)
     assert not (tmp_path / "r").exists()
 
 

@@ -10,6 +10,7 @@ from pathlib import Path
 
 import pytest
 
+from helpers import assert_one_line_error
 from legopt.cli import main
 from legopt.optimize.sweep import read_sweep, run_job, run_sweep
 
@@ -90,9 +91,7 @@ def test_resume_after_kill_and_conflicting_folder(tmp_path, sequential, capsys):
 def test_bad_sweep_files_are_one_line(tmp_path, capsys, text, culprit):
     f = tmp_path / "s.toml"
     f.write_text(text)
-    assert main(["sweep", str(f)]) == 2
-    err = capsys.readouterr().err
-    assert err.count("\n") == 1 and culprit in err, err
+    assert_one_line_error(main, ["sweep", str(f)], capsys, culprit)
     assert not (tmp_path / "r").exists()
 
 
