@@ -20,7 +20,7 @@ ALLOWED = {
     "model": {"errors"},
     "control": {"model", "errors"},
     "designs": {"model", "errors", "files"},
-    "sim": {"model", "control", "designs", "metrics", "errors"},
+    "sim": {"model", "control", "designs", "metrics", "errors", "files"},
     "export": {"model", "designs", "sim", "errors"},
     "optimize": {"model", "control", "designs", "sim", "metrics", "export"} | LEAVES,
     "validate": {"model", "control", "designs", "sim", "metrics", "export"} | LEAVES,

@@ -245,8 +245,9 @@ def test_raibert_feedback_moves_footholds():
         np.testing.assert_allclose(shift[:, 2], 0.0, atol=1e-12)
     # direct form: the foothold is linear in the velocity error with slope k
     v_ref, zeros = jnp.array([0.4, 0.0, 0.0]), jnp.zeros(4)
-    f0 = raibert_foothold(HIP_OFFSETS, v_ref, v_ref, zeros, zeros, CFG)
-    f1 = raibert_foothold(HIP_OFFSETS, v_ref + jnp.asarray(dv), v_ref, zeros, zeros, CFG)
+    spec = task("nominal-trot")
+    f0 = raibert_foothold(HIP_OFFSETS, v_ref, v_ref, zeros, zeros, spec)
+    f1 = raibert_foothold(HIP_OFFSETS, v_ref + jnp.asarray(dv), v_ref, zeros, zeros, spec)
     np.testing.assert_allclose(f1[:, :2] - f0[:, :2],
                                np.broadcast_to(CFG.raibert_gain * np.array(dv[:2]), (4, 2)))
 

@@ -47,6 +47,11 @@ def _number(cast, what: str, least):
     return parse
 
 
+def _task_list(text: str):
+    """--tasks: a task file (path/to/tasks.toml), or a comma list of Table I's task names."""
+    return text if text.strip().endswith(".toml") else _names(text)
+
+
 _count = _number(int, "a whole number", 1)
 _positive = _number(float, "a number", 0)
 
@@ -75,28 +80,42 @@ def build_parser() -> argparse.ArgumentParser:
         p.set_defaults(run=run, show=display)
         return p
 
-    def steps(p, default=tk.N):
+    def steps(p, default=None):
         p.add_argument("--steps", type=_count, default=default,
-                       help=f"time steps of {tk.H * 1e3:g} ms per task (default {tk.N})")
+                       help=f"time steps of {tk.H * 1e3:g} ms per task (default: the tasks' duration, {tk.N} for Table I)")
 
     def task_list(p):
-        p.add_argument("--tasks", type=_names, default=None, help=f"comma-separated tasks (default all: {tasks})")
+        p.add_argument("--tasks", type=_task_list, default=None,
+                       help=f"a task file (TOML, e.g. tasks/gaits.toml) or comma-separated tasks (default all: {tasks})")
+
+    def control(p):
+        p.add_argument("--control", type=_names, default=None,
+                       help="control parameters appended to the design's (sim/control.py), e.g. "
+                            "stride_period,swing_height,raibert_gain; a design file may set their values")
+
+    def one_task(p, extra=()):
+        p.add_argument("--task", default=None, help=f"a task of Table I ({tasks}{', all' if extra else ''}) or of the "
+                                                     "--tasks file (default: nominal-trot, or the file's first)")
+        task_list(p)
 
     command("info", c.info, show.info, "describe a design: masses, loops, closure at the stance pose, bounds, tasks")
     p = command("export", c.export, show.export, "write the MJCF of a design (keyframe 'home' = solved stance)")
     p.add_argument("--out", required=True, help="output .xml file")
     p = command("simulate", c.simulate, show.simulate, "run one task under the whole-body controller")
-    p.add_argument("--task", default="nominal-trot", choices=list(tk.TASKS))
+    one_task(p)
+    control(p)
     steps(p)
     p.add_argument("--save", default=None, help="write the trajectory (npz: t, q, u, tau, lam, contact) and a PNG beside it")
     p = command("evaluate", c.evaluate, show.evaluate, "metrics and tracking figures on the tasks of Table I")
     steps(p)
     task_list(p)
+    control(p)
     p = command("gradient", c.gradient, show.gradient, "the design objective and its exact gradient")
     p.add_argument("--metric", default="smav", choices=metrics)
     p.add_argument("--mode", default="reverse", choices=list(MODES))
     steps(p)
     task_list(p)
+    control(p)
     p.add_argument("--fix", type=_names, default=(), help="comma-separated parameters held fixed, e.g. a2,xi")
     p.add_argument("--fd-step", type=_positive, default=None, help="finite-difference step (m or rad; default 1e-5)")
 
@@ -110,6 +129,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--fix", type=_names, default=None, help="comma-separated parameters held fixed, e.g. a2,xi")
     steps(p, None)
     task_list(p)
+    control(p)
     p.add_argument("--max-iter", type=_count, default=None, help="default 40")
     p.add_argument("--mode", default=None, choices=list(MODES), help="gradient mode (default reverse)")
     p.add_argument("--task-workers", type=_count, default=None,
@@ -136,7 +156,7 @@ def build_parser() -> argparse.ArgumentParser:
                 design=False)
     p.add_argument("runs", nargs="+", help="run folders")
     p.add_argument("--baseline", action="store_true", help="add the Dog V2 baseline column (evaluated now)")
-    steps(p)
+    steps(p, tk.N)
     p.add_argument("--csv", action="store_true", help="CSV output (one row per run and quantity)")
     p = command("draw", c.draw, show.draw, "drawings of the initial and optimized legs of runs (the paper's Fig. 5), PNG",
                 design=False)
@@ -150,7 +170,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--no-mujoco", action="store_true", help="skip the MuJoCo validation (our simulator only)")
     p = command("validate", c.validate, show.validate, "run a design in MuJoCo under the same planner + WBC "
                                                        "(sim-to-sim check); or --stride-plot: the paper's Fig. 6")
-    p.add_argument("--task", default="nominal-trot", choices=[*tk.TASKS, "all"])
+    one_task(p, ("all",))
+    control(p)
     g = p.add_mutually_exclusive_group()
     g.add_argument("--steps", type=_count, default=None, help=f"control steps of {tk.H * 1e3:g} ms (default {tk.N})")
     g.add_argument("--duration", type=_positive, default=None, help="simulated seconds, instead of --steps")

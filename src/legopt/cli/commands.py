@@ -19,12 +19,28 @@ from ..sim import tasks as tk
 from .paths import Outputs
 
 
-def _design(args):
-    return load_design(get_robot(args.robot), args.design)
+def _tasks(args):
+    """The command's task set: --tasks (names, or a task file), else Table I."""
+    return tk.task_set(getattr(args, "tasks", None))
+
+
+def _design(args, tasks=None):
+    """The --design on --robot; with --control, and any control parameters the design file names
+    (a co-design run's design.json), appended to the robot's parameters (sim/control.py)."""
+    from ..sim.control import NAMES, with_control
+
+    robot = get_robot(args.robot)
+    control = list(getattr(args, "control", None) or ())
+    if args.design:
+        params = read_design_file(args.design).get("params", {})
+        control += [n for n in params if n not in robot.names and n.rpartition(".")[2] in NAMES]
+    robot = with_control(robot, tuple(dict.fromkeys(control)), _tasks(args) if tasks is None else tasks,
+                         tk.gait_for(robot))
+    return load_design(robot, args.design)
 
 
 def _horizon_warnings(robot, names, steps, gait=None) -> list[str]:
-    why = tk.horizon_problem(names, steps, gait or tk.gait_for(robot))
+    why = tk.horizon_problem(names, steps, gait or tk.gait_for(robot), robot=robot)
     return [why] if why else []
 
 
@@ -91,13 +107,14 @@ def simulate(args, outputs: Outputs) -> dict:
     from ..sim.evaluate import evaluate
 
     save = outputs.file(args.save, "--save") if args.save else None
-    design = _design(args)
-    task = tk.task(args.task).name
-    warnings = _horizon_warnings(design.robot, (task,), args.steps)
-    with first_use(args.progress, f"{design.robot.name}: {task}, {args.steps} steps"):
-        res = evaluate(design.robot, design.p, steps=args.steps, tasks=(task,))
+    spec = _one_task(args)
+    design = _design(args, (spec,))
+    task, steps = spec.name, tk.horizon((spec,), args.steps)
+    warnings = _horizon_warnings(design.robot, (spec,), steps)
+    with first_use(args.progress, f"{design.robot.name}: {task}, {steps} steps"):
+        res = evaluate(design.robot, design.p, steps=steps, tasks=(spec,))
     traj = jax.tree_util.tree_map(lambda a: np.asarray(a[0]), res.pop("trajectories"))
-    out = {"robot": design.robot.name, "task": task, "steps": args.steps, "params": design.params,
+    out = {"robot": design.robot.name, "task": task, "steps": steps, "params": design.params,
            **res["tasks"][task], "warnings": warnings}
     if save:
         from ..report.plots import plot_trajectory
@@ -113,14 +130,28 @@ def simulate(args, outputs: Outputs) -> dict:
     return out
 
 
+def _one_task(args):
+    """simulate's and validate's --task: a name of Table I, or of the --tasks file (default: its first)."""
+    if args.tasks is None:
+        return tk.task(args.task or "nominal-trot")
+    ts = tk.tasks(_tasks(args))
+    if args.task is None:
+        return ts[0]
+    for t in ts:
+        if t.name == args.task:
+            return t
+    raise ConfigError(f"no task {args.task!r} in {args.tasks}; its tasks: {', '.join(t.name for t in ts)}")
+
+
 def evaluate(args, outputs: Outputs) -> dict:
     from ..sim.evaluate import evaluate as run
 
-    design = _design(args)
-    names = tuple(t.name for t in tk.tasks(args.tasks or tk.DEFAULT))
-    warnings = _horizon_warnings(design.robot, names, args.steps)
-    with first_use(args.progress, f"{design.robot.name}: {len(names)} tasks × {args.steps} steps"):
-        res = run(design.robot, design.p, steps=args.steps, tasks=names)
+    tasks = _tasks(args)
+    design = _design(args, tasks)
+    steps = tk.horizon(tasks, args.steps)
+    warnings = _horizon_warnings(design.robot, tasks, steps)
+    with first_use(args.progress, f"{design.robot.name}: {len(tasks)} tasks × {steps} steps"):
+        res = run(design.robot, design.p, steps=steps, tasks=tasks)
     res.pop("trajectories")
     return {**res, "warnings": warnings}
 
@@ -135,14 +166,15 @@ STIFF_KAPPA = 100.0
 def gradient(args, outputs: Outputs) -> dict:
     from ..optimize.objective import FD_STEP, ObjectiveSpec, make_objective
 
-    design = _design(args)
-    spec = ObjectiveSpec(metric=args.metric, steps=args.steps, tasks=tuple(args.tasks or tk.DEFAULT),
+    tasks = _tasks(args)
+    design = _design(args, tasks)
+    spec = ObjectiveSpec(metric=args.metric, steps=tk.horizon(tasks, args.steps), tasks=tasks,
                          gait=tk.gait_for(design.robot))
     obj = make_objective(design.robot, spec, design.p, args.fix)
     x = design.p[[design.robot.names.index(n) for n in obj.free]]
     warnings = _horizon_warnings(design.robot, spec.tasks, spec.steps, spec.gait)
-    out = {"robot": design.robot.name, "metric": args.metric, "mode": args.mode, "steps": args.steps,
-           "tasks": list(spec.tasks), "fixed": sorted(args.fix)}
+    out = {"robot": design.robot.name, "metric": args.metric, "mode": args.mode, "steps": spec.steps,
+           "tasks": list(tk.names(spec.tasks)), "fixed": sorted(args.fix)}
     t0 = time.perf_counter()
     if args.mode == "fd":
         step = args.fd_step or FD_STEP
@@ -185,11 +217,14 @@ def _resume_conflicts(args, cfg) -> list[str]:
 
     """Command-line options that differ from the stored run's configuration (given ones only)."""
     stored = {"--robot": cfg.robot.name, "--metric": cfg.spec.metric, "--steps": cfg.spec.steps,
-              "--tasks": tuple(cfg.spec.tasks), "--fix": tuple(sorted(cfg.fixed)),
+              "--tasks": tk.task_set(tk.names(cfg.spec.tasks)) if all(isinstance(t, str) for t in cfg.spec.tasks)
+              else cfg.spec.tasks, "--fix": tuple(sorted(cfg.fixed)), "--control": tuple(cfg.robot.control),
               "--max-iter": cfg.options.max_iter, "--mode": cfg.options.mode,
               "--task-workers": cfg.options.task_workers}
-    given = {"--robot": None if args.robot is None else get_robot(args.robot).name, "--metric": args.metric, "--steps": args.steps, "--tasks": args.tasks,
+    given = {"--robot": None if args.robot is None else get_robot(args.robot).name, "--metric": args.metric,
+             "--steps": args.steps, "--tasks": None if args.tasks is None else tk.task_set(args.tasks),
              "--fix": None if args.fix is None else tuple(sorted(args.fix)), "--max-iter": args.max_iter,
+             "--control": None if args.control is None else tuple(args.control),
              "--mode": args.mode, "--task-workers": args.task_workers}
     out = [f"{k} {_show(v)} (the run has {_show(stored[k])})" for k, v in given.items()
            if v is not None and v != stored[k]]
@@ -201,7 +236,7 @@ def _resume_conflicts(args, cfg) -> list[str]:
 
 
 def _show(v) -> str:
-    return ",".join(v) if isinstance(v, tuple) else str(v)
+    return ",".join(tk.names(v)) if isinstance(v, tuple) else str(v)
 
 
 def _run_file(args) -> dict:
@@ -209,7 +244,7 @@ def _run_file(args) -> dict:
     from ..optimize.run_file import read_run_file
 
     file = read_run_file(args.config) if args.config else {}
-    for key in ("robot", "metric", "init", "fix", "tasks", "steps", "out"):
+    for key in ("robot", "metric", "init", "fix", "tasks", "control", "steps", "out"):
         if getattr(args, key) is None:
             setattr(args, key, file.get(key))
     if args.out is None:
@@ -244,7 +279,7 @@ def optimize(args, outputs: Outputs) -> dict:
                            f"{'; '.join(conflicts)}: drop them, or start a new run with another --out")
         return run.optimize(store, progress)
     out = outputs.folder(args.out, "--out")
-    cfg = resolve({**extra, **{k: getattr(args, k) for k in ("robot", "metric", "init", "fix", "tasks", "steps")}})
+    cfg = resolve({**extra, **{k: getattr(args, k) for k in ("robot", "metric", "init", "fix", "tasks", "control", "steps")}})
     spec = cfg.spec
     run.check(cfg)  # refusals first: a refused run prints one line and nothing else
     progress(f"optimizing {cfg.robot.name} ({cfg.init_name or 'defaults'}) for {spec.metric.upper()}, "
@@ -266,7 +301,7 @@ def _multi_start(args, outputs: Outputs, extra: dict) -> dict:
     from ..optimize.store import RunError
     from ..optimize.sweep import Job, run_sweep
 
-    entries = {**extra, **{k: getattr(args, k) for k in ("robot", "metric", "init", "fix", "tasks", "steps")}}
+    entries = {**extra, **{k: getattr(args, k) for k in ("robot", "metric", "init", "fix", "tasks", "control", "steps")}}
     cfg = resolve(entries)
     folder = Path(args.out)
     index = folder / STARTS
@@ -424,13 +459,17 @@ def validate(args, outputs: Outputs) -> dict:
     if args.out:
         raise ConfigError("--out is the stride plot's PNG: it needs --stride-plot (for traces, use --save)")
     save = outputs.file(args.save, "--save") if args.save else None
-    design = _design(args)
-    names = tuple(tk.TASKS) if args.task == "all" else (tk.task(args.task).name,)
+    specs = tk.tasks(_tasks(args)) if args.task == "all" else (_one_task(args),)
+    design = _design(args, specs)
+    if args.steps is None and args.duration is None:
+        steps = tk.horizon(specs)
+    names = tuple(t.name for t in specs)
     out = {"robot": design.robot.name, "params": design.params, "steps": steps, "tasks": {},
-           "warnings": _horizon_warnings(design.robot, names, steps)}
-    for task in names:
+           "warnings": _horizon_warnings(design.robot, specs, steps)}
+    for spec in specs:
+        task = spec.name
         args.progress(f"MuJoCo: {design.robot.name}, {task}, {steps} steps")
-        r = run(design.robot, design.p, task, steps=steps, settings=settings)
+        r = run(design.robot, design.p, spec, steps=steps, settings=settings)
         args.progress(f"  {'fell: ' + r.cause if r.fell else 'no fall'}; {r.wall_time_s:.1f} s")
         out["tasks"][task] = r.to_dict()
         if save:

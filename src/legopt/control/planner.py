@@ -24,7 +24,7 @@ import jax.numpy as jnp
 import numpy as np
 
 __all__ = [
-    "GaitConfig", "Reference",
+    "GaitConfig", "Reference", "trot_reference", "stance_time", "swing_time",
     "contact_schedule", "catmull_rom", "catmull_rom_padded",
     "BaseTarget", "base_reference", "raibert_foothold", "swing_trajectory",
     "PlannerState", "Targets", "planner_init", "plan",
@@ -33,7 +33,12 @@ __all__ = [
 
 @dataclass(frozen=True)
 class GaitConfig:
-    """Trot gait parameters.
+    """The trot's planner parameters, and the timing every gait shares (settle, ramps).
+
+    The gait numbers of a task (stride period, duty factor, phase offsets, swing height,
+    Raibert gain) travel in its `Reference`, as arrays, so one compiled rollout runs any gait
+    and they can be differentiated (control parameters as design variables, sim/control.py);
+    `sim.tasks.reference` fills them from the task, its gait (sim/gaits.py) and this trot.
 
     stride_period: 6 strides in the paper's 4.24 s trial.
     duty_factor:   fraction of a stride a foot is in stance.  0.6 > 0.5 gives two
@@ -53,8 +58,8 @@ class GaitConfig:
                    the controller absorbs the initial-state transient and the height
                    ramp begins before any foot is lifted.
     ramp_time:     the base height reference ramps from the initial height over
-                   [0, ramp_time]; the forward-velocity reference ramps from 0 over
-                   [settle_time, settle_time + ramp_time], i.e. once trotting starts.
+                   [0, ramp_time]; the velocity references ramp from 0 over
+                   [settle_time, settle_time + ramp_time], i.e. once stepping starts.
     """
     stride_period: float = 4.24 / 6
     duty_factor: float = 0.6
@@ -74,11 +79,37 @@ class GaitConfig:
 
 
 class Reference(NamedTuple):
-    """What a task asks of the planner, as numbers (arrays, so one compiled rollout serves every
-    task and `vmap` runs several at once); `sim.tasks` makes them from named tasks."""
-    height: jax.Array    # base height reference after the ramp, m
-    velocity: jax.Array  # forward (x) velocity reference after the ramp, m/s
-    trot: jax.Array      # 1.0: trot; 0.0: all feet stay in contact (stand)
+    """What a task asks of the planner and the controller, as numbers (arrays, so one compiled
+    rollout serves every task and gait, `vmap` runs several at once, and the gait numbers can be
+    design variables); `sim.tasks.reference` makes them from tasks."""
+    height: jax.Array         # base height reference after the ramp, m
+    velocity: jax.Array       # forward velocity (base heading) after the ramp, m/s
+    stepping: jax.Array       # 1.0: the feet follow the gait; 0.0: all feet stay in contact (stand)
+    lateral: jax.Array        # lateral velocity (to the base's left) after the ramp, m/s
+    yaw_rate: jax.Array       # yaw rate after the ramp, rad/s
+    stride_period: jax.Array  # s
+    duty_factor: jax.Array    # fraction of a stride each foot is in stance
+    phase_offsets: jax.Array  # (4,) per foot (FL, FR, HL, HR), in strides
+    swing_height: jax.Array   # apex of a swing above its lift-off/touchdown line, m
+    raibert_gain: jax.Array   # s (GaitConfig)
+    bounce: jax.Array         # 1.0: the base follows a ballistic height profile (a gait with flight)
+    wbc_scale: jax.Array      # (4,) factors on WBCConfig's w_base_lin, w_base_ang, w_swing, w_torque
+
+
+def stance_time(spec: Reference):
+    return spec.duty_factor * spec.stride_period
+
+
+def swing_time(spec: Reference):
+    return (1.0 - spec.duty_factor) * spec.stride_period
+
+
+def trot_reference(height=0.48, velocity=0.0, stepping=1.0, cfg: GaitConfig = GaitConfig(), **numbers) -> Reference:
+    """A Reference of `cfg`'s trot (tests and one-off calls; tasks go through `sim.tasks.reference`)."""
+    base = {"height": height, "velocity": velocity, "stepping": stepping, "lateral": 0.0, "yaw_rate": 0.0,
+            "stride_period": cfg.stride_period, "duty_factor": cfg.duty_factor, "phase_offsets": cfg.phase_offsets,
+            "swing_height": cfg.swing_height, "raibert_gain": cfg.raibert_gain, "bounce": 0.0, "wbc_scale": (1.0,) * 4}
+    return Reference(**{k: jnp.asarray(v, dtype=float) for k, v in {**base, **numbers}.items()})
 
 
 # --------------------------------------------------------------------------- schedule
@@ -88,18 +119,19 @@ def contact_schedule(t, spec: Reference, cfg: GaitConfig = GaitConfig()):
 
     Returns ``(contact[4], swing_phase[4])``: contact is 1.0 in stance and 0.0 in
     swing; swing_phase runs 0 -> 1 over a swing and is 0 in stance.  Time alone
-    decides the schedule, so no gradient flows through it (and none should).
+    decides which feet are down, so no gradient flows through the flags; the swing phase
+    is smooth in the stride period and duty factor (their derivatives flow through it).
     """
     t = jnp.asarray(t)
     dtype = jnp.result_type(t, float)
     ones = jnp.ones(4, dtype)
-    offsets = jnp.asarray(cfg.phase_offsets, dtype)
-    phase = jnp.mod((t - cfg.settle_time) / cfg.stride_period + offsets, 1.0)
+    offsets = jnp.asarray(spec.phase_offsets, dtype)
+    phase = jnp.mod((t - cfg.settle_time) / spec.stride_period + offsets, 1.0)
     settling = t < cfg.settle_time
-    # standing never lifts a foot; `trot` is a traced flag, so one compiled rollout serves every task
-    stance = settling | (phase < cfg.duty_factor) | jnp.logical_not(jnp.asarray(spec.trot, bool))
+    # standing never lifts a foot; `stepping` is a traced flag, so one compiled rollout serves every task
+    stance = settling | (phase < spec.duty_factor) | jnp.logical_not(jnp.asarray(spec.stepping, bool))
     contact = jnp.where(stance, ones, 0.0)
-    swing_phase = jnp.where(stance, 0.0, (phase - cfg.duty_factor) / (1.0 - cfg.duty_factor))
+    swing_phase = jnp.where(stance, 0.0, (phase - spec.duty_factor) / (1.0 - spec.duty_factor))
     return contact, jnp.clip(swing_phase, 0.0, 1.0)
 
 
@@ -164,9 +196,9 @@ class BaseTarget(NamedTuple):
     pos: jax.Array      # (3,) world position of the base
     vel: jax.Array      # (3,) exact time derivative of pos
     acc: jax.Array      # (3,) exact time derivative of vel
-    rpy: jax.Array      # (3,) roll, pitch, yaw: zero (level, facing +x)
-    omega: jax.Array    # (3,) angular velocity: zero
-    domega: jax.Array   # (3,) angular acceleration: zero
+    rpy: jax.Array      # (3,) roll, pitch (zero: level) and the heading ψ
+    omega: jax.Array    # (3,) world angular velocity: (0, 0, ψ')
+    domega: jax.Array   # (3,) its time derivative
 
 
 def _smootherstep(s):
@@ -181,42 +213,85 @@ def _smootherstep(s):
     return S, dS, ddS, I
 
 
+def _turn(theta):
+    """(sin θ/θ, (1 − cos θ)/θ), smooth through θ = 0: ∫₀^τ R(Ωσ) dσ = τ [[s, −c], [c, s]] at θ = Ωτ."""
+    half = 0.5 * theta
+    return jnp.sinc(theta / jnp.pi), half * jnp.sinc(half / jnp.pi) ** 2
+
+
+def bounce_profile(t, spec: Reference, cfg: GaitConfig):
+    """Height offset of a gait with a flight phase, its rate and acceleration: zero mean over a stride.
+
+    All feet share the first foot's phase: stance over [0, duty), flight after it. In flight the base
+    falls freely (z̈ = −g), so it must leave the ground rising at v0 = g T_f / 2; in stance it
+    decelerates and turns round at the constant z̈ = g T_f / T_s (the impulse balances the weight's).
+    The offset is faded in with the velocity ramp, so it starts from rest after the settle.
+    """
+    g = 9.81
+    T = spec.stride_period
+    Ts, Tf = stance_time(spec), swing_time(spec)
+    v0, a_s = 0.5 * g * Tf, g * Tf / Ts
+    c = -v0 * (Tf ** 2 - Ts ** 2) / (6.0 * T)  # makes the stride mean zero
+    phase = jnp.mod((t - cfg.settle_time) / T + spec.phase_offsets[0], 1.0)
+    in_stance = phase < spec.duty_factor
+    tau, sig = phase * T, (phase - spec.duty_factor) * T
+    z = jnp.where(in_stance, c - v0 * tau + 0.5 * a_s * tau ** 2, c + v0 * sig - 0.5 * g * sig ** 2)
+    vz = jnp.where(in_stance, -v0 + a_s * tau, v0 - g * sig)
+    az = jnp.where(in_stance, a_s, -g)
+    S, dS, ddS, _ = _smootherstep((t - cfg.settle_time) / cfg.ramp_time)
+    R = cfg.ramp_time
+    k = spec.bounce
+    return k * S * z, k * (S * vz + dS / R * z), k * (S * az + 2.0 * dS / R * vz + ddS / R ** 2 * z)
+
+
 def base_reference(t, spec: Reference, cfg: GaitConfig, base0) -> BaseTarget:
     """Open-loop base reference in time.
 
     Height: base0[2] -> spec.height with a quintic ramp over [0, ramp_time] (feet all
-    down during the first settle_time, so most of a crouch happens on four feet).
-    Forward velocity: 0 -> spec.velocity with the same ramp over [settle_time,
-    settle_time + ramp_time]; x is its exact integral.  y stays at base0[1];
-    orientation reference is the identity.  We use closed-form quintic ramps rather
-    than a Catmull-Rom curve through (start, end) because a Catmull-Rom segment has
+    down during the first settle_time, so most of a crouch happens on four feet), plus the
+    ballistic profile of a gait with flight (`bounce_profile`).
+    Velocity in the base's heading frame: (0, 0) -> (spec.velocity, spec.lateral) and the yaw rate
+    0 -> spec.yaw_rate, all with the same ramp S over [settle_time, settle_time + ramp_time]. The
+    heading is then ψ = Ω τ with τ = ∫S dt, and the path has the closed form
+    xy = base0 + ∫₀^τ R(Ωσ) dσ (V, V_y) (`_turn`): an arc of constant curvature, a straight line
+    at Ω = 0 (x = V τ exactly).  Roll and pitch references are zero.  We use closed-form quintic
+    ramps rather than a Catmull-Rom curve through (start, end) because a Catmull-Rom segment has
     non-zero end slopes, which would make the velocity/acceleration references jump.
     """
     base0 = jnp.asarray(base0)
     t = jnp.asarray(t, base0.dtype)
     T = cfg.ramp_time
-    zeros = jnp.zeros(3, base0.dtype)
 
     Sz, dSz, ddSz, _ = _smootherstep(t / T)
     dz = spec.height - base0[2]
-    z, vz, az = base0[2] + dz * Sz, dz * dSz / T, dz * ddSz / T ** 2
+    bz, bvz, baz = bounce_profile(t, spec, cfg)
+    z, vz, az = base0[2] + dz * Sz + bz, dz * dSz / T + bvz, dz * ddSz / T ** 2 + baz
 
     tv = t - cfg.settle_time
     Sv, dSv, _, Iv = _smootherstep(tv / T)
-    V = spec.velocity
-    x = base0[0] + V * (T * Iv + jnp.maximum(tv - T, 0.0))
-    vx, ax = V * Sv, V * dSv / T
+    tau = T * Iv + jnp.maximum(tv - T, 0.0)
+    V, Vy, W = spec.velocity, spec.lateral, spec.yaw_rate
+    psi = W * tau
+    s, c = _turn(psi)
+    x = base0[0] + tau * (V * s - Vy * c)
+    y = base0[1] + tau * (V * c + Vy * s)
+    cos, sin = jnp.cos(psi), jnp.sin(psi)
+    hx, hy = V * cos - Vy * sin, V * sin + Vy * cos  # the commanded velocity, in the world frame
+    vx, vy = hx * Sv, hy * Sv
+    ax, ay = hx * dSv / T - W * Sv * vy, hy * dSv / T + W * Sv * vx  # d/dt (R(ψ) v S), ψ' = W S
 
-    pos = jnp.stack([x, base0[1] + 0 * x, z])
-    vel = jnp.stack([vx, 0 * vx, vz])
-    acc = jnp.stack([ax, 0 * ax, az])
-    return BaseTarget(pos, vel, acc, zeros, zeros, zeros)
+    zero = 0.0 * x
+    pos = jnp.stack([x, y, z])
+    vel = jnp.stack([vx, vy, vz])
+    acc = jnp.stack([ax, ay, az])
+    return BaseTarget(pos, vel, acc, jnp.stack([zero, zero, psi]), jnp.stack([zero, zero, W * Sv]),
+                      jnp.stack([zero, zero, W * dSv / T]))
 
 
 # ------------------------------------------------------------------- feet, footholds
 
 def raibert_foothold(hip_pos_world, base_vel, vel_ref, time_to_touchdown, ground_z,
-                     cfg: GaitConfig):
+                     spec: Reference):
     """Raibert heuristic footholds (4, 3).
 
     x, y = hip predicted at touchdown (hip + v_ref * time_to_touchdown)
@@ -228,11 +303,11 @@ def raibert_foothold(hip_pos_world, base_vel, vel_ref, time_to_touchdown, ground
     """
     v, v_ref = base_vel[:2], vel_ref[:2]
     xy = (hip_pos_world[:, :2] + v_ref * time_to_touchdown[:, None]
-          + 0.5 * cfg.stance_time * v_ref + cfg.raibert_gain * (v - v_ref))
+          + 0.5 * stance_time(spec) * v_ref + spec.raibert_gain * (v - v_ref))
     return jnp.concatenate([xy, ground_z[:, None]], axis=1)
 
 
-def swing_trajectory(liftoff, foothold, swing_phase, cfg: GaitConfig):
+def swing_trajectory(liftoff, foothold, swing_phase, spec: Reference):
     """Swing-foot position, velocity and acceleration, (4, 3) each.
 
     A Catmull-Rom spline through lift-off L -> apex A -> foothold F, with A the
@@ -243,10 +318,11 @@ def swing_trajectory(liftoff, foothold, swing_phase, cfg: GaitConfig):
     rises monotonically to exactly swing_height.  The derivatives treat F as fixed
     over the step; at steady state the Raibert prediction keeps F (nearly) still.
     """
-    apex = 0.5 * (liftoff + foothold) + jnp.array([0.0, 0.0, cfg.swing_height], liftoff.dtype)
+    lift = jnp.zeros(3, liftoff.dtype).at[2].set(spec.swing_height)
+    apex = 0.5 * (liftoff + foothold) + lift
     points = jnp.stack([apex, liftoff, apex, foothold, apex], axis=1)     # (4, 5, 3)
     pos, dpos, ddpos = jax.vmap(catmull_rom_padded)(points, swing_phase)
-    sdot = 1.0 / cfg.swing_time          # swing_phase is linear in time: no s-ddot term
+    sdot = 1.0 / swing_time(spec)        # swing_phase is linear in time: no s-ddot term
     return pos, dpos * sdot, ddpos * sdot ** 2
 
 
@@ -317,9 +393,9 @@ def plan(state: PlannerState, t, spec: Reference, cfg: GaitConfig, base_pos, bas
     stance_pos = jnp.where(landed, feet_pos.at[:, 2].set(state.ground_z), state.stance_pos)
     liftoff_phase = jnp.where(lifted[:, 0], swing_phase, state.liftoff_phase)
 
-    time_to_touchdown = (1.0 - swing_phase) * cfg.swing_time
+    time_to_touchdown = (1.0 - swing_phase) * swing_time(spec)
     foothold = raibert_foothold(hip_pos_world, base_vel, base.vel, time_to_touchdown,
-                                state.ground_z, cfg)
+                                state.ground_z, spec)
 
     def phase_at(dt, in_stance):   # swing phase at t + dt, `in_stance` where the foot is down then
         c, s = contact_schedule(t + dt, spec, cfg)
@@ -327,7 +403,7 @@ def plan(state: PlannerState, t, spec: Reference, cfg: GaitConfig, base_pos, bas
 
     s0 = liftoff_phase[:, None]
     phases = jnp.stack([phase_at(-h, 0.0), swing_phase, phase_at(h, 1.0)], axis=1)    # (4, 3)
-    x = swing_trajectory(liftoff_pos, foothold, jnp.clip((phases - s0) / (1.0 - s0), 0.0, 1.0), cfg)[0]
+    x = swing_trajectory(liftoff_pos, foothold, jnp.clip((phases - s0) / (1.0 - s0), 0.0, 1.0), spec)[0]
     sw_pos, sw_vel, sw_acc = x[:, 1], (x[:, 1] - x[:, 0]) / h, (x[:, 2] - 2.0 * x[:, 1] + x[:, 0]) / h ** 2
 
     down = is_down[:, None]

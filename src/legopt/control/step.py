@@ -48,4 +48,4 @@ def control_step(c: Controller, q, u, t, ps: pl.PlannerState):
     R = sp.quat_to_rot(q[3:7])
     hips = q[:3] + c.hips @ R.T
     ps, tg = pl.plan(ps, t, c.ref, c.gait, q[:3], u[:3], hips, D.feet_pos, c.base0, c.h)
-    return D, tg, control(c.topo, c.geom, c.wbc, c.h, q, u, D, R, tg), ps
+    return D, tg, control(c.topo, c.geom, c.wbc, c.h, q, u, D, R, tg, c.ref.wbc_scale), ps

@@ -98,14 +98,23 @@ class WBCOutput(NamedTuple):
     sol: QPSolution
 
 
-def _orientation_error(R):
-    """Rotation error toward the level, +x-facing reference, world frame (vee of the skew part)."""
-    E = R.T - R  # R_ref Rᵀ − R R_refᵀ with R_ref = I
+def _orientation_error(R, yaw):
+    """Rotation error toward the level reference of heading `yaw`, world frame (vee of the skew
+    part of R_ref Rᵀ − R R_refᵀ, R_ref = R_z(yaw))."""
+    c, s = jnp.cos(yaw), jnp.sin(yaw)
+    zero, one = 0.0 * c, 1.0 + 0.0 * c
+    R_ref = jnp.array([[c, -s, zero], [s, c, zero], [zero, zero, one]])
+    E = R_ref @ R.T - R @ R_ref.T
     return 0.5 * jnp.array([E[2, 1], E[0, 2], E[1, 0]])
 
 
-def assemble(topo: Topology, geom: Geometry, cfg: WBCConfig, h: float, q, u, D: Dynamics, base_R, tg: Targets) -> QPProblem:
-    """The QP of one control step h at the measured state (q, u) (D: its dynamics; base_R: the base's rotation)."""
+def assemble(topo: Topology, geom: Geometry, cfg: WBCConfig, h: float, q, u, D: Dynamics, base_R, tg: Targets,
+             scale=None) -> QPProblem:
+    """The QP of one control step h at the measured state (q, u) (D: its dynamics; base_R: the base's rotation;
+    scale: factors on w_base_lin, w_base_ang, w_swing, w_torque, the task's `Reference.wbc_scale`)."""
+    scale = jnp.ones(4) if scale is None else scale
+    w_lin, w_ang, w_sw, w_tau = (scale[i] * w for i, w in
+                                 enumerate((cfg.w_base_lin, cfg.w_base_ang, cfg.w_swing, cfg.w_torque)))
     nv, nt, nl = topo.nv, topo.nu_act, 2 * len(topo.loops)
     n = nv + nt + 12 + nl
     iu, it, iff = slice(0, nv), slice(nv, nv + nt), slice(nv + nt, nv + nt + 12)
@@ -120,7 +129,7 @@ def assemble(topo: Topology, geom: Geometry, cfg: WBCConfig, h: float, q, u, D: 
     bt = tg.base
     a_lin = bt.acc + jnp.asarray(cfg.base_kp_lin) * (bt.pos - q[:3]) + jnp.asarray(cfg.base_kd_lin) * (bt.vel - u[:3])
     omega_w = base_R @ u[3:6]
-    a_ang_w = jnp.asarray(cfg.base_kp_ang) * _orientation_error(base_R) + jnp.asarray(cfg.base_kd_ang) * (bt.omega - omega_w) + bt.domega
+    a_ang_w = jnp.asarray(cfg.base_kp_ang) * _orientation_error(base_R, bt.rpy[2]) + jnp.asarray(cfg.base_kd_ang) * (bt.omega - omega_w) + bt.domega
     swing = (1.0 - c_flag)[:, None]
     land = jnp.zeros((4, 3)).at[:, 2].set(tg.landing) > 0.5  # z of a foot on its last two swing steps
     kp = jnp.where(land, 1.0 / h**2, cfg.swing_kp)
@@ -128,12 +137,12 @@ def assemble(topo: Topology, geom: Geometry, cfg: WBCConfig, h: float, q, u, D: 
     a_feet = tg.feet_acc + kp * (tg.feet_pos - D.feet_pos) + kd * (tg.feet_vel - D.feet_vel)
     J_sw = (swing[:, :, None] * D.J_feet).reshape(12, nv)
     b_sw = (swing * (a_feet - jnp.where(land, 0.5, 1.0 - 0.5 * h * cfg.swing_kd) * D.Jdu_feet)).reshape(12)
-    Q_base = jnp.zeros((6, 6)).at[:3, :3].set(cfg.w_base_lin * jnp.eye(3)).at[3:, 3:].set(cfg.w_base_ang * base_R.T @ base_R)
+    Q_base = jnp.zeros((6, 6)).at[:3, :3].set(w_lin * jnp.eye(3)).at[3:, 3:].set(w_ang * base_R.T @ base_R)
     # u̇[3:6] is the body-frame angular acceleration: R u̇ = ω̇_world
-    c_base = -jnp.concatenate([cfg.w_base_lin * a_lin, cfg.w_base_ang * base_R.T @ a_ang_w])
-    Q_uu = cfg.w_swing * J_sw.T @ J_sw + jnp.pad(Q_base, ((0, nv - 6), (0, nv - 6)))
-    c_u = -cfg.w_swing * J_sw.T @ b_sw + jnp.pad(c_base, (0, nv - 6))
-    reg = jnp.concatenate([jnp.full(nv, cfg.reg_udot), jnp.full(nt, cfg.w_torque), jnp.full(12 + nl, cfg.reg_force)])
+    c_base = -jnp.concatenate([w_lin * a_lin, w_ang * base_R.T @ a_ang_w])
+    Q_uu = w_sw * J_sw.T @ J_sw + jnp.pad(Q_base, ((0, nv - 6), (0, nv - 6)))
+    c_u = -w_sw * J_sw.T @ b_sw + jnp.pad(c_base, (0, nv - 6))
+    reg = jnp.concatenate([jnp.full(nv, cfg.reg_udot), jnp.full(nt, w_tau), jnp.full(12 + nl, cfg.reg_force)])
     Q = jnp.pad(Q_uu, ((0, n - nv), (0, n - nv))) + jnp.diag(reg)
     cvec = jnp.pad(c_u, (0, n - nv))
 
@@ -161,8 +170,9 @@ def assemble(topo: Topology, geom: Geometry, cfg: WBCConfig, h: float, q, u, D: 
     return QPProblem(Q, cvec, A, b, G, l)
 
 
-def control(topo: Topology, geom: Geometry, cfg: WBCConfig, h: float, q, u, D: Dynamics, base_R, tg: Targets) -> WBCOutput:
-    qp = assemble(topo, geom, cfg, h, q, u, D, base_R, tg)
+def control(topo: Topology, geom: Geometry, cfg: WBCConfig, h: float, q, u, D: Dynamics, base_R, tg: Targets,
+            scale=None) -> WBCOutput:
+    qp = assemble(topo, geom, cfg, h, q, u, D, base_R, tg, scale)
     sol = solve_qp(*qp, iterations=cfg.qp_iterations, kappa=cfg.qp_kappa)
     nv, nt = topo.nv, topo.nu_act
     z = sol.z

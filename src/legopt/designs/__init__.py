@@ -4,7 +4,7 @@ from functools import lru_cache
 from pathlib import Path
 
 from ..errors import DesignError
-from .base import Design, Parameter, Robot, load_design, read_design_file
+from .base import Design, Parameter, Robot, load_design, read_design_file, with_parameters
 from .robot_file import load_robot_file
 from .dog_v2 import DOG_V2, DOG_V2_FEMUR
 from .dog_v3 import DOG_V3
@@ -28,6 +28,17 @@ def get_robot(name: str) -> Robot:
                           f"(path/to/robot.toml)") from None
 
 
+def robot_key(robot: Robot) -> tuple:
+    """What names `robot` across processes (picklable): its name or robot file, and any parameters
+    appended to it (control parameters); `from_key` makes the same robot again."""
+    extra = robot.parameters[len(robot.mechanical.parameters):]
+    return (robot.source or robot.name, extra)
+
+
+def from_key(key: tuple) -> Robot:
+    return with_parameters(get_robot(key[0]), key[1])
+
+
 @lru_cache(maxsize=None)
 def _robot_file(path: Path, mtime_ns: int) -> Robot:
     # one Robot per file version: compiled functions are cached per Robot (it is a static argument)
@@ -35,4 +46,4 @@ def _robot_file(path: Path, mtime_ns: int) -> Robot:
 
 
 __all__ = ["ROBOTS", "DEFAULT_ROBOT", "BASELINE_ROBOT", "Design", "Parameter", "Robot", "get_robot", "load_design",
-           "read_design_file"]
+           "read_design_file", "robot_key", "from_key", "with_parameters"]

@@ -49,6 +49,10 @@ class Robot:
     task_overrides: Mapping[str, Mapping[str, float]] = field(default_factory=dict)
     source: str | None = None  # the robot file it was read from (None: built in)
     urdf: Callable | None = None  # p -> the robot's URDF with the design's changes (robots read from a URDF)
+    # names of the trailing parameters that are not geometry but the controller's (sim/control.py:
+    # stride period, swing height, …); `build` and the other hooks never see them
+    control: tuple[str, ...] = ()
+    base: Robot | None = None  # the robot without them (with_parameters)
 
     @property
     def names(self) -> tuple[str, ...]:
@@ -94,6 +98,35 @@ class Robot:
 
     def geometry(self, p) -> Geometry:
         return self.build(p)
+
+    @property
+    def mechanical(self) -> Robot:
+        """The robot without its control parameters (itself where it has none)."""
+        return self if self.base is None else self.base
+
+
+_DERIVED: dict = {}
+
+
+def with_parameters(robot: Robot, extra: tuple[Parameter, ...]) -> Robot:
+    """`robot` with the non-geometric parameters `extra` appended to its vector (control parameters):
+    its hooks see the geometric part only. One object per (robot, extra), so jit caches keyed on the
+    robot compile once."""
+    robot = robot.mechanical
+    if not extra:
+        return robot
+    key = (id(robot), tuple(extra))
+    if key not in _DERIVED:
+        clash = sorted(set(robot.names) & {e.name for e in extra})
+        if clash:
+            raise DesignError(f"robot {robot.name} already has parameter(s) {', '.join(clash)}")
+        n = len(robot.parameters)
+        cut = lambda f: None if f is None else (lambda p, *a: f(p[:n], *a))
+        _DERIVED[key] = (robot, Robot(
+            robot.name, robot.description, robot.topology, robot.parameters + tuple(extra), cut(robot.build),
+            cut(robot.initial_guess), robot.nominal_height, robot.presets, cut(robot.guides), robot.assembly_modes,
+            robot.task_overrides, robot.source, cut(robot.urdf), tuple(e.name for e in extra), robot))
+    return _DERIVED[key][1]
 
 
 @dataclass(frozen=True)

@@ -20,6 +20,7 @@ from ..control.wbc import WBCConfig
 from ..designs import get_robot
 from ..designs.base import Robot
 from ..errors import ConfigError, LegoptError
+from ..sim.control import with_control
 from ..sim.tasks import H
 from .objective import MODES, ObjectiveSpec
 from .store import RunError
@@ -86,6 +87,7 @@ def run_config(run: RunConfig, folder=None) -> dict:
         **robot,
         "init": {"name": run.init_name, "params": {n: float(v) for n, v in zip(run.robot.names, run.p0)}},
         "fixed": sorted(run.fixed),
+        **({"control": list(run.robot.control)} if run.robot.control else {}),
         "spec": {k: (list(v) if isinstance(v, tuple) else v) for k, v in spec_d.items()},
         "options": dataclasses.asdict(run.options),
     }
@@ -129,7 +131,7 @@ def load_config(cfg: dict, where: str = "config.json") -> RunConfig:
     """The RunConfig of a config.json's content, every key checked."""
     if not isinstance(cfg, dict):
         raise RunError(f"{where}: expected a JSON object")
-    known = {"format", "legopt_version", "robot", "robot_file", "init", "fixed", "spec", "options"}
+    known = {"format", "legopt_version", "robot", "robot_file", "init", "fixed", "control", "spec", "options"}
     unknown = sorted(set(cfg) - known)
     if unknown:
         raise RunError(f"{where}: unknown key(s) {', '.join(unknown)}; valid: {', '.join(sorted(known))}")
@@ -144,8 +146,6 @@ def load_config(cfg: dict, where: str = "config.json") -> RunConfig:
                                f"not {cfg['robot']!r}")
         else:
             robot = get_robot(cfg["robot"])
-        init = cfg["init"] if isinstance(cfg["init"], dict) else {}
-        p0 = robot.vector(init.get("params", {}))
     except LegoptError as e:
         raise RunError(f"{where}: {e}") from None
     spec_d = dict(cfg["spec"]) if isinstance(cfg["spec"], dict) else {}
@@ -153,6 +153,12 @@ def load_config(cfg: dict, where: str = "config.json") -> RunConfig:
     gait = spec_d.pop("gait", {})
     gait = None if gait is None else _from_dict(GaitConfig, gait, f"{where}: spec.gait")
     spec = _from_dict(ObjectiveSpec, {**spec_d, "wbc": wbc, "gait": gait}, f"{where}: spec")
+    try:
+        robot = with_control(robot, tuple(cfg.get("control", ())), spec.tasks, spec.gait, spec.wbc)
+        init = cfg["init"] if isinstance(cfg["init"], dict) else {}
+        p0 = robot.vector(init.get("params", {}))
+    except LegoptError as e:
+        raise RunError(f"{where}: {e}") from None
     options_d = dict(cfg.get("options", {}))
     for key in ("refused_step", "max_loop_gap", "max_stance_error"):  # folders written before these options existed
         options_d.setdefault(key, None)

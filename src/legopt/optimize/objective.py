@@ -54,7 +54,7 @@ class ObjectiveSpec:
     """What is optimized: metric, tasks and their weights (None: Table I's), horizon, barrier, controller."""
 
     metric: str = "smav"
-    tasks: tuple[str, ...] = tk.DEFAULT
+    tasks: tuple = tk.DEFAULT  # Table I names, or sim.tasks.Task (a task file's; dicts are read as Tasks)
     weights: tuple[float, ...] | None = None
     steps: int = tk.N
     barrier: bool = True
@@ -67,12 +67,14 @@ class ObjectiveSpec:
 
     def __post_init__(self):
         mt.metric(self.metric)
+        items = tuple(tk.Task(**t) if isinstance(t, dict) else t for t in self.tasks)
+        object.__setattr__(self, "tasks", items)
         tk.tasks(self.tasks)
         if self.weights is not None:
             w = self.weights
             if len(w) != len(self.tasks):
-                raise ConfigError(f"{len(w)} weights for {len(self.tasks)} tasks ({', '.join(self.tasks)})")
-            for name, v in zip(self.tasks, w):
+                raise ConfigError(f"{len(w)} weights for {len(self.tasks)} tasks ({', '.join(tk.names(self.tasks))})")
+            for name, v in zip(tk.names(self.tasks), w):
                 if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0:
                     raise ConfigError(f"the weight of task {name} must be a finite number ≥ 0, got {v!r}")
             if not sum(w) > 0:
@@ -102,7 +104,7 @@ def design_losses(robot: Robot, spec: ObjectiveSpec, p, guess, s0: bool = True):
     gait = tk.gait_for(robot) if spec.gait is None else spec.gait
     x0 = None if s0 else jax.lax.stop_gradient(initial_state(robot, p, guess)[0])
     sim = lambda ref: simulate(robot, p, guess, ref, spec.steps, spec.wbc, gait, x0=x0)  # noqa: E731
-    return losses_of(robot, spec, jax.vmap(sim)(tk.reference(spec.tasks, robot)))
+    return losses_of(robot, spec, jax.vmap(sim)(tk.reference(spec.tasks, robot, gait, p, spec.wbc)))
 
 
 def losses_of(robot: Robot, spec: ObjectiveSpec, trajs):
@@ -140,8 +142,8 @@ def batch_losses(robot: Robot, spec: ObjectiveSpec, P, guesses):
     """
     gait = tk.gait_for(robot) if spec.gait is None else spec.gait
     B, T = P.shape[0], len(spec.tasks)
-    refs = tk.reference(spec.tasks, robot)
-    flat_refs = jax.tree_util.tree_map(lambda a: jnp.tile(a, B), refs)  # pair i = (design i // T, task i % T)
+    refs = jax.vmap(lambda p: tk.reference(spec.tasks, robot, gait, p, spec.wbc))(P)  # (B, T, …): p sets control numbers
+    flat_refs = jax.tree_util.tree_map(lambda a: a.reshape(B * T, *a.shape[2:]), refs)  # pair i = (design i // T, task i % T)
     trajs = jax.vmap(lambda p, g, ref: simulate(robot, p, g, ref, spec.steps, spec.wbc, gait))(
         jnp.repeat(P, T, axis=0), jnp.repeat(guesses, T, axis=0), flat_refs)
     per_design = jax.tree_util.tree_map(lambda a: a.reshape(B, T, *a.shape[1:]), trajs)

@@ -17,6 +17,7 @@ from ..export import export_design
 from ..progress import first_use
 from ..sim.initial_state import solve_initial_state
 from ..sim.tasks import gait_for, horizon_problem
+from ..sim.tasks import names as task_names
 from .config import RunConfig, load_config, run_config
 from .journal import Journal
 from .lbfgs import _iteration_record, _print_iteration, _projected_inf, _summary, run
@@ -33,7 +34,7 @@ def check(cfg: RunConfig, objective=None):
     set, the horizon, a linkage that cannot close. Returns the objective."""
     cfg.robot.check_bounds(cfg.p0)
     obj = objective if objective is not None else make_objective(cfg.robot, cfg.spec, cfg.p0, cfg.fixed)
-    why = horizon_problem(cfg.spec.tasks, cfg.spec.steps, cfg.spec.gait or gait_for(cfg.robot))
+    why = horizon_problem(cfg.spec.tasks, cfg.spec.steps, cfg.spec.gait or gait_for(cfg.robot), robot=cfg.robot)
     if why:
         raise OptimizationError(f"{why}; optimize over more steps, or over --tasks stand")
     solve_initial_state(cfg.robot, cfg.p0)
@@ -106,7 +107,7 @@ def _run(store: RunStore, cfg, obj, progress) -> dict:
         "rejected": sum(r["status"] != "ok" for r in fun.records), "elapsed_s": fun.elapsed(),
         "projected_grad_scaled_inf": pg, "gtol_met": pg <= cfg.options.gtol,
         "robot": robot.name, "metric": cfg.spec.metric, "free": list(obj.free), "fixed": sorted(cfg.fixed),
-        "steps": cfg.spec.steps, "tasks": list(cfg.spec.tasks),
+        "steps": cfg.spec.steps, "tasks": list(task_names(cfg.spec.tasks)),
         "initial": _summary(first), "final": _summary(final),
     }
     p = np.array([final["params"][n] for n in robot.names])

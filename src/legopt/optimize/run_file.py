@@ -4,7 +4,8 @@
     metric = "pzr"
     init = "paper:V3-PZR"              # a preset, or a design file (relative to this file)
     fix = ["a2", "xi"]
-    tasks = ["stand", "nominal-trot"]  # default: all of Table I
+    tasks = ["stand", "nominal-trot"]  # default: all of Table I; or a task file: tasks = "tasks/gaits.toml"
+    control = ["stride_period"]        # control parameters optimized with the mechanics (sim/control.py)
     steps = 508
     out = "runs/V3-PZR"                # the run folder (relative to this file)
 
@@ -33,11 +34,12 @@ from pathlib import Path
 from ..errors import ConfigError, DesignError
 from ..files import read_toml
 from ..sim import tasks as tk
+from ..sim.control import with_control
 from .config import Options, RunConfig
 from .objective import ObjectiveSpec
 
-TOP = {"robot": str, "metric": str, "init": str, "fix": list, "tasks": list, "steps": int, "out": str,
-       "weights": dict, "optimizer": dict, "barrier": dict}
+TOP = {"robot": str, "metric": str, "init": str, "fix": list, "tasks": (list, str), "control": list, "steps": int,
+       "out": str, "weights": dict, "optimizer": dict, "barrier": dict}
 BARRIER = {"on": ("barrier", bool), "threshold": ("cond_threshold", float), "max": ("cond_max", float),
            "weight": ("barrier_weight", float), "delta": ("barrier_delta", float)}
 
@@ -50,8 +52,9 @@ def _typed(value, kind, where: str):
     else:
         ok = isinstance(value, kind)
     if not ok:
-        name = {float: "a finite number", int: "a whole number", str: "a string", list: "a list", dict: "a table",
-                bool: "true or false"}[kind]
+        names = {float: "a finite number", int: "a whole number", str: "a string", list: "a list", dict: "a table",
+                 bool: "true or false"}
+        name = " or ".join(names[k] for k in kind) if isinstance(kind, tuple) else names[kind]
         raise ConfigError(f"{where} must be {name}, got {value!r}")
     return value
 
@@ -82,7 +85,10 @@ def parse(data: dict, here: Path, where: str, keys=TOP) -> dict:
     out["robot"] = rel(data["robot"]) if "robot" in data else None
     out["init"] = rel(data["init"]) if "init" in data else None
     out["out"] = os.path.normpath(here / data["out"]) if "out" in data else None
-    for key in ("fix", "tasks"):
+    if isinstance(data.get("tasks"), str):  # a task file
+        data = {**data, "tasks": [os.path.normpath(here / data["tasks"])]}
+        out["task_file"] = True
+    for key in ("fix", "tasks", "control"):
         if key in data:
             names = [_typed(x, str, f"{where}: {key} entry") for x in data[key]]
             if not names and key == "tasks":
@@ -92,6 +98,8 @@ def parse(data: dict, here: Path, where: str, keys=TOP) -> dict:
             out[key] = None
     if "steps" in data and data["steps"] < 1:
         raise ConfigError(f"{where}: steps must be ≥ 1, got {data['steps']}")
+    if out.pop("task_file", False):
+        out["tasks"] = out["tasks"][0]
     out["weights"] = ({k: _typed(v, float, f"{where}: weights.{k}") for k, v in data["weights"].items()}
                       if "weights" in data else None)
     fields = {f.name: f.type for f in dataclasses.fields(Options)}
@@ -122,6 +130,7 @@ def initial_design(robot, init):
 def _weights(given: dict | None, tasks) -> tuple[float, ...] | None:
     if given is None:
         return None
+    tasks = tk.names(tasks)
     missing, extra = [t for t in tasks if t not in given], sorted(set(given) - set(tasks))
     if missing or extra:
         raise ConfigError(f"[weights] must give one weight per task of the run ({', '.join(tasks)})"
@@ -136,10 +145,11 @@ def resolve(entries: dict) -> RunConfig:
     from ..designs import DEFAULT_ROBOT, get_robot
 
     robot = get_robot(entries.get("robot") or DEFAULT_ROBOT)
-    p0, init_name = initial_design(robot, entries.get("init"))
-    tasks = tuple(tk.task(t).name for t in (entries.get("tasks") or tk.DEFAULT))
-    spec = ObjectiveSpec(metric=entries.get("metric") or "smav", steps=entries.get("steps") or tk.N, tasks=tasks,
-                         weights=_weights(entries.get("weights"), tasks), gait=tk.gait_for(robot),
+    tasks = tk.task_set(entries.get("tasks"))
+    spec = ObjectiveSpec(metric=entries.get("metric") or "smav", steps=tk.horizon(tasks, entries.get("steps")),
+                         tasks=tasks, weights=_weights(entries.get("weights"), tasks), gait=tk.gait_for(robot),
                          **(entries.get("barrier") or {}))
+    robot = with_control(robot, entries.get("control") or (), spec.tasks, spec.gait, spec.wbc)
+    p0, init_name = initial_design(robot, entries.get("init"))
     options = Options(**(entries.get("options") or {}))
     return RunConfig(robot, p0, spec, tuple(entries.get("fix") or ()), options, init_name)

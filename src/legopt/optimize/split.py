@@ -41,10 +41,10 @@ def _worker(conn, robot_key, spec, tasks, parts):
     import legopt  # noqa: F401  (x64, the compile cache)
     from dataclasses import replace
 
-    from ..designs import get_robot
+    from ..designs import from_key
     from .objective import _part_value_and_grad, metric_weights, task_weights
 
-    robot = get_robot(robot_key)
+    robot = from_key(robot_key)
     weights = dict(zip(spec.tasks, task_weights(spec)))
     sub = replace(spec, metric=next(iter(mt.METRICS)), tasks=tasks, weights=tuple(weights[t] for t in tasks))
     w = metric_weights(spec.metric)
@@ -65,6 +65,7 @@ class TaskSplit:
     """L, aux and ∇L (full parameter vector) of a design, its tasks split over `n` worker processes."""
 
     def __init__(self, robot, spec, n: int = 2):
+        from ..designs import robot_key
         from .objective import task_weights
 
         self.spec = spec
@@ -76,7 +77,7 @@ class TaskSplit:
         self.conns, self.procs = [], []
         for g, parts in zip(self.groups, self.shares):
             a, b = ctx.Pipe()
-            proc = ctx.Process(target=_worker, args=(b, robot.source or robot.name, spec, g, parts), daemon=True)
+            proc = ctx.Process(target=_worker, args=(b, robot_key(robot), spec, g, parts), daemon=True)
             proc.start()
             self.conns.append(a)
             self.procs.append(proc)

@@ -36,7 +36,7 @@ def _weighted(per_task: dict, spec) -> dict:
     """The run's weighted mean of each metric over its tasks (None if a task's figure is missing)."""
     from ..optimize.objective import task_weights
 
-    names = spec.tasks
+    names = tk.names(spec.tasks)
     w = dict(zip(names, task_weights(spec)))
     out = {}
     for k in mt.METRICS:
@@ -74,7 +74,7 @@ def _legopt(view: RunView, d: _Design, progress, first: bool):
         d.missing.append(f"our simulator could not run the {d.role} design: {e}")
         return
     trajs = res.pop("trajectories")
-    for i, task in enumerate(spec.tasks):
+    for i, task in enumerate(tk.names(spec.tasks)):
         d.records["legopt"][task] = jax.tree_util.tree_map(lambda a: np.asarray(a[i]), trajs)
         d.metrics["legopt"][task] = {k: res["tasks"][task]["metrics"][k] for k in mt.METRICS}
         d.tracking["legopt"][task] = res["tasks"][task]["tracking"]
@@ -85,10 +85,11 @@ def _mujoco(view: RunView, d: _Design, progress):
 
     cfg = view.config
     settings = Settings(wbc=cfg.spec.wbc, gait=cfg.spec.gait)
-    for task in cfg.spec.tasks:
+    for item in cfg.spec.tasks:
+        task = tk.task(item).name
         progress(f"{view.name}, {d.role} design: MuJoCo, {task}")
         try:
-            r = validate(cfg.robot, d.p, task, steps=cfg.spec.steps, settings=settings)
+            r = validate(cfg.robot, d.p, item, steps=cfg.spec.steps, settings=settings)
         except LegoptError as e:
             d.missing.append(f"MuJoCo could not run the {d.role} design on {task}: {e}")
             continue
@@ -105,7 +106,7 @@ def _stride(view: RunView, designs) -> bytes | None:
     from ..validate.model import ValidationError
     from .stride import integrands_over_stride, stride_figure
 
-    if "nominal-trot" not in view.config.spec.tasks:
+    if "nominal-trot" not in tk.names(view.config.spec.tasks):
         return None
     gait = view.config.spec.gait or tk.gait_for(view.config.robot)
     data = {}
@@ -190,7 +191,7 @@ def build(paths, mujoco: bool = True, progress=silent) -> dict:
         topo = cfg.robot.topology
         records = {(d.role, e): d.records[e] for d in designs for e in ENGINES}
         anim = {}
-        for task in cfg.spec.tasks:
+        for task in tk.names(cfg.spec.tasks):
             anim[task] = {f"{d.role}|{e}": frames.frames(cfg.robot, d.p, d.records[e][task].q)
                           for d in designs for e in ENGINES if task in d.records[e]}
         stride = _stride(view, designs)
@@ -199,7 +200,7 @@ def build(paths, mujoco: bool = True, progress=silent) -> dict:
             "designs": designs,
             "comparison": _comparison(view, designs),
             "convergence": _uri(figures.convergence(view.iterations, view.name)) if view.iterations else None,
-            "tracking_png": _uri(figures.tracking(records, cfg.spec.tasks, bool(topo.loops))),
+            "tracking_png": _uri(figures.tracking(records, tk.names(cfg.spec.tasks), bool(topo.loops))),
             "stride": None if stride is None else _uri(stride),
             "animation": anim,
             "missing": list(view.missing) + [m for d in designs for m in d.missing]

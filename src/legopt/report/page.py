@@ -72,7 +72,7 @@ def _configuration(run) -> str:
             ("metric", spec.metric.upper()), ("initial design", cfg.init_name or "the robot's defaults"),
             ("free parameters", ", ".join(n for n in cfg.robot.names if n not in cfg.fixed)),
             ("fixed", ", ".join(cfg.fixed) or "none"),
-            ("tasks (weights)", ", ".join(f"{t} ({w:g})" for t, w in zip(spec.tasks, task_weights(spec)))),
+            ("tasks (weights)", ", ".join(f"{t} ({w:g})" for t, w in zip(tk.names(spec.tasks), task_weights(spec)))),
             ("horizon", f"{spec.steps} steps of {tk.H * 1e3:g} ms ({spec.steps * tk.H:.2f} s) per task"),
             ("gait", f"stride {gait.stride_period:g} s, swing height {gait.swing_height * 1e3:g} mm, "
                      f"Raibert gain {gait.raibert_gain:g}"),
@@ -147,7 +147,7 @@ def _tracking_table(run) -> str:
         return ""
     head = "".join(f"<th>{_e(d.role)}, {e}</th>" for d, e in cols)
     body = []
-    for task in run["view"].config.spec.tasks:
+    for task in tk.names(run["view"].config.spec.tasks):
         body.append(f'<tr><th colspan="{len(cols) + 1}">{_e(task)}</th></tr>')
         for key, label, k in TRACKING_ROWS:
             vals = [d.tracking[e].get(task, {}).get(key) for d, e in cols]

@@ -58,7 +58,8 @@ def rows(columns) -> list[list[str]]:
         names += [n for n in c["final"]["params"] if n not in names]
     out = [["", *[c["name"] for c in columns]]]
     for n in names:
-        row = [n + (" (mm)" if any(c["units"].get(n) == "m" for c in columns) else " (rad)")]
+        unit = next((c["units"][n] for c in columns if n in c["units"]), "rad")
+        row = [n + {"m": " (mm)", "rad": " (rad)", "s": " (s)"}.get(unit, "")]
         for c in columns:
             if n not in c["final"]["params"]:
                 row.append("")

@@ -19,20 +19,23 @@ from .rollout import rollouts
 from .tracking import tracking
 
 
-def evaluate(robot: Robot, p, steps: int = tk.N, tasks=tk.DEFAULT, wbc: WBCConfig = WBCConfig(),
+def evaluate(robot: Robot, p, steps: int | None = None, tasks=tk.DEFAULT, wbc: WBCConfig = WBCConfig(),
              gait: pl.GaitConfig | None = None, h: float = tk.H) -> dict:
-    """Metrics and tracking figures of design p on `tasks` (all vmapped in one compiled rollout), at the
-    robot's scale (sim/tasks.py; `gait` None: the robot's)."""
+    """Metrics and tracking figures of design p on `tasks` (names or Tasks, all vmapped in one compiled
+    rollout), at the robot's scale (sim/tasks.py; `gait` None: the robot's; steps None: the tasks')."""
     p = np.asarray(p, dtype=float)
-    tasks = tuple(tasks)
+    tasks = tk.tasks(tasks, robot)
+    steps = tk.horizon(tasks, steps)
     gait = tk.gait_for(robot) if gait is None else gait
     solve_initial_state(robot, p)  # raises InfeasibleDesignError before any simulation
     guess = jnp.asarray(robot.initial_guess(p))
-    trajs = rollouts(robot, jnp.asarray(p), guess, tk.reference(tasks, robot), steps, wbc, gait, h)
+    refs = tk.reference(tasks, robot, gait, p, wbc)
+    trajs = rollouts(robot, jnp.asarray(p), guess, refs, steps, wbc, gait, h)
     topo = robot.topology
     mass = float(total_mass(robot.build(p)))
     per_task = {}
-    for i, name in enumerate(tasks):
+    for i, spec in enumerate(tasks):
+        name = spec.name
         tr = jax.tree_util.tree_map(lambda a: a[i], trajs)
         m = {k: float(v) for k, v in mt.all_metrics(tr.u, tr.tau, topo.actuated_dofs).items()}
         dist = float(tr.q[-1, 0] - tr.q[0, 0])
@@ -41,11 +44,12 @@ def evaluate(robot: Robot, p, steps: int = tk.N, tasks=tk.DEFAULT, wbc: WBCConfi
         if m["cost_of_transport"] is None:
             m["cost_of_transport_reason"] = f"the base moved {dist * 1e3:.1f} mm forward: no transport to divide by"
         m["peak_torque_Nm"] = float(mt.peak_torque(tr.tau))
-        figures = tracking(tr, tk.task(name, robot), gait, wbc.mu, h, tk.task("nominal-trot", robot).speed)
+        figures = tracking(tr, spec, gait, wbc.mu, h, tk.task("nominal-trot", robot).speed,
+                           stride_period=float(refs.stride_period[i]))
         figures["qp_iterations_mean"] = float(np.asarray(tr.qp_iterations).mean())
         figures["qp_iterations_max"] = int(np.asarray(tr.qp_iterations).max())
         per_task[name] = {"metrics": m, "tracking": figures}
     w = tk.weights(tasks)
-    weighted = {k: sum(wi * per_task[n]["metrics"][k] for wi, n in zip(w, tasks)) / sum(w) for k in mt.METRICS}
+    weighted = {k: sum(wi * per_task[t.name]["metrics"][k] for wi, t in zip(w, tasks)) / sum(w) for k in mt.METRICS}
     return {"robot": robot.name, "params": dict(zip(robot.names, map(float, p))), "steps": steps,
             "tasks": per_task, "weighted": weighted, "trajectories": trajs}

@@ -1,18 +1,24 @@
-"""The tasks a design is judged on (paper Table I) and the time grid they run on.
+"""The tasks a design is judged on (paper Table I by default, or a task file) and the time grid they run on.
 
-A task is a name, a base height, a forward speed, a gait and a weight in the objective. Every
-task runs N steps of h = 8.3 ms (paper §V-A); `reference` turns tasks into what the planner
-tracks. A new task goes here; nothing else in legopt lists tasks.
+A task is a gait (sim/gaits.py), a base height, a forward speed (and optionally a lateral speed
+and a yaw rate), a duration and a weight in the objective, plus optional gait numbers of its own
+(stride period, duty factor, swing height). Every task runs on steps of h = 8.3 ms (paper §V-A),
+N = 508 of them (4.2164 s) unless it says otherwise; `reference` turns tasks into what the
+planner tracks. Table I lives here; other task sets are TOML files (`load`, tasks/gaits.toml).
 
 Table I is for the paper's dog (standing at 0.48 m). Another robot runs the same tasks at its
 own scale (`for_robot`): heights scale with its stance height, speeds and times like a
 Froude-similar animal (speed ∝ √length, stride period ∝ √length, swing height ∝ length,
 the Raibert gain, a time, ∝ √length), and a robot file may set its own heights and speeds.
+A task file's numbers are absolute (SI units) and taken as they are; a task without a height
+stands at the robot's stance height.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
+import os
 from dataclasses import dataclass, replace
 
 import jax.numpy as jnp
@@ -20,33 +26,62 @@ import numpy as np
 
 from ..control.planner import GaitConfig, Reference, contact_schedule
 from ..errors import ConfigError
+from ..files import read_toml
+from . import gaits
 
 H = 0.0083  # control and integration step h, s
 N = 508  # steps per task (4.2164 s)
-GAITS = ("stand", "trot")
+GAITS = tuple(gaits.GAITS)
+
+
+def _finite(where, key, v, positive=False):
+    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+        raise ConfigError(f"{where}: {key} = {v!r} is not a finite number")
+    if positive and v <= 0:
+        raise ConfigError(f"{where}: {key} = {v!r} must be > 0")
 
 
 @dataclass(frozen=True)
 class Task:
     name: str
-    height: float  # base height reference after the ramp, m
-    speed: float  # forward speed reference after the ramp, m/s
-    gait: str  # "trot", or "stand": all feet stay in contact
+    height: float | None  # base height reference after the ramp, m (None: the robot's stance height)
+    speed: float  # forward speed reference after the ramp, m/s (along the base's heading)
+    gait: str  # sim/gaits.py: stand, walk, trot, pace, bound, pronk
     weight: float  # weight of the task in the objective
+    lateral_speed: float = 0.0  # m/s, to the base's left
+    yaw_rate: float = 0.0  # rad/s (a turning gait: the path is an arc of radius speed / yaw_rate)
+    duration: float | None = None  # s (None: N steps)
+    stride_period: float | None = None  # the task's own gait numbers (None: the gait's, at the robot's scale)
+    duty_factor: float | None = None
+    swing_height: float | None = None
 
     def __post_init__(self):
-        if self.gait not in GAITS:
-            raise ConfigError(f"task {self.name}: unknown gait {self.gait!r}; valid: {', '.join(GAITS)}")
-        for key in ("height", "speed", "weight"):
-            v = getattr(self, key)
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
-                raise ConfigError(f"task {self.name}: {key} = {v!r} is not a finite number")
-        if self.height <= 0 or self.weight < 0:
-            raise ConfigError(f"task {self.name}: needs height > 0 and weight ≥ 0")
+        where = f"task {self.name}"
+        if not isinstance(self.name, str) or not self.name:
+            raise ConfigError(f"a task needs a name (a non-empty string), got {self.name!r}")
+        if self.gait not in gaits.GAITS:
+            raise ConfigError(f"{where}: unknown gait {self.gait!r}; valid: {', '.join(GAITS)}")
+        for key in ("speed", "weight", "lateral_speed", "yaw_rate"):
+            _finite(where, key, getattr(self, key))
+        for key in ("height", "duration", "stride_period", "swing_height"):
+            if getattr(self, key) is not None:
+                _finite(where, key, getattr(self, key), positive=True)
+        if self.weight < 0:
+            raise ConfigError(f"{where}: needs weight ≥ 0, got {self.weight:g}")
+        if self.duty_factor is not None:
+            gaits.check_duty(where, self.gait, self.duty_factor)
+        if self.duration is not None and steps_of(self.duration) < 1:
+            raise ConfigError(f"{where}: duration = {self.duration:g} s is shorter than one step ({H} s)")
+        if not self.stepping and (self.speed or self.lateral_speed or self.yaw_rate):
+            raise ConfigError(f"{where}: a stand cannot move (speed, lateral_speed and yaw_rate must be 0)")
 
     @property
-    def trot(self) -> bool:
-        return self.gait == "trot"
+    def stepping(self) -> bool:
+        return gaits.gait(self.gait).stepping
+
+    @property
+    def steps(self) -> int:
+        return N if self.duration is None else steps_of(self.duration)
 
 
 TABLE_I = (
@@ -90,32 +125,82 @@ def gait_for(robot=None, gait: GaitConfig = GaitConfig()) -> GaitConfig:
                    raibert_gain=gait.raibert_gain * r)
 
 
-def task(name: str, robot=None) -> Task:
-    """The task called `name` (at the robot's scale); a ConfigError lists the valid names otherwise."""
+def task(name, robot=None) -> Task:
+    """The task called `name` in Table I (at the robot's scale), or a Task as it is; a ConfigError lists
+    the valid names otherwise."""
+    if isinstance(name, Task):
+        return name
     try:
         return for_robot(robot)[name]
     except (KeyError, TypeError):
-        raise ConfigError(f"unknown task {name!r}; valid tasks: {', '.join(TASKS)}") from None
+        raise ConfigError(f"unknown task {name!r}; valid tasks: {', '.join(TASKS)} (or a task file)") from None
 
 
-def tasks(names, robot=None) -> tuple[Task, ...]:
-    """Tasks by name (at the robot's scale), checked (an empty list is refused)."""
-    out = tuple(task(n, robot) for n in names)
+def tasks(items, robot=None) -> tuple[Task, ...]:
+    """Tasks by name (at the robot's scale) or as Tasks, checked: an empty list, two tasks of one name,
+    and tasks of different durations (they run as one batch of rollouts) are refused."""
+    out = tuple(task(n, robot) for n in items)
     if not out:
-        raise ConfigError(f"no task given; valid tasks: {', '.join(TASKS)}")
+        raise ConfigError(f"no task given; valid tasks: {', '.join(TASKS)} (or a task file)")
+    names = [t.name for t in out]
+    twice = sorted({n for n in names if names.count(n) > 1})
+    if twice:
+        raise ConfigError(f"task(s) {', '.join(twice)} given twice")
+    lengths = {t.steps for t in out}
+    if len(lengths) > 1:
+        raise ConfigError("tasks of different durations in one set: "
+                          + ", ".join(f"{t.name} {t.steps * H:.4g} s" for t in out)
+                          + "; they run as one batch: give them one duration")
     return out
 
 
-def reference(names, robot=None) -> Reference:
-    """The planner's Reference of one task name (scalars) or a sequence of names (stacked), at the robot's scale."""
-    single = isinstance(names, str)
-    ts = (task(names, robot),) if single else tasks(names, robot)
-    arr = lambda xs: jnp.asarray(xs[0] if single else xs, dtype=float)  # noqa: E731
-    return Reference(arr([t.height for t in ts]), arr([t.speed for t in ts]), arr([float(t.trot) for t in ts]))
+def names(items) -> tuple[str, ...]:
+    return tuple(t.name if isinstance(t, Task) else t for t in items)
 
 
-def weights(names) -> tuple[float, ...]:
-    return tuple(task(n).weight for n in names)
+def horizon(items, steps: int | None = None) -> int:
+    """The steps every task of the set runs: `steps` where given (a reduced horizon), else the tasks'."""
+    return steps if steps is not None else tasks(items)[0].steps
+
+
+def planner_numbers(t: Task, robot=None, gait: GaitConfig | None = None) -> dict:
+    """The gait numbers task t runs with: its own, else its gait's at the robot's scale, else the trot's."""
+    gait = gait_for(robot) if gait is None else gait
+    g = gaits.gait(t.gait)
+    r = math.sqrt(_scale(robot))
+    trot = t.gait == "trot"
+    return {
+        "stride_period": t.stride_period or (g.stride_period * r if g.stride_period else gait.stride_period),
+        "duty_factor": t.duty_factor or g.duty_factor or gait.duty_factor,
+        "phase_offsets": tuple(gait.phase_offsets if trot else g.phase_offsets),
+        "swing_height": t.swing_height or gait.swing_height,
+        "raibert_gain": gait.raibert_gain,
+    }
+
+
+def reference(items, robot=None, gait: GaitConfig | None = None, p=None, wbc=None) -> Reference:
+    """The planner's Reference of one task (name or Task: scalars) or a sequence of them (stacked), at
+    the robot's scale; with the design vector p of a robot with control parameters (sim/control.py),
+    those entries replace the numbers they name (as JAX functions of p: differentiable)."""
+    single = isinstance(items, (str, Task))
+    ts = (task(items, robot),) if single else tasks(items, robot)
+    rows = []
+    for t in ts:
+        n = planner_numbers(t, robot, gait)
+        rows.append(dict(height=robot.nominal_height if t.height is None and robot is not None else
+                         (REFERENCE_HEIGHT if t.height is None else t.height),
+                         velocity=t.speed, stepping=float(t.stepping), lateral=t.lateral_speed, yaw_rate=t.yaw_rate,
+                         bounce=float(gaits.gait(t.gait).flight), wbc_scale=(1.0,) * 4, **n))
+    arr = lambda k: jnp.asarray(rows[0][k] if single else [r[k] for r in rows], dtype=float)  # noqa: E731
+    ref = Reference(**{k: arr(k) for k in Reference._fields})
+    if p is not None and robot is not None and robot.control:
+        from .control import apply  # control.py builds on this module
+        ref = apply(robot, p, ref, ts, wbc, single)
+    return ref
+
+
+def weights(items) -> tuple[float, ...]:
+    return tuple(task(n).weight for n in items)
 
 
 def steps_of(duration: float, h: float = H) -> int:
@@ -123,18 +208,62 @@ def steps_of(duration: float, h: float = H) -> int:
     return int(round(duration / h))
 
 
-def first_swing_step(gait: GaitConfig, h: float = H) -> int:
-    """The first step (0-based) at which a trot has a foot in the air (after the settle phase)."""
-    k = np.arange(int(np.ceil((gait.settle_time + gait.stride_period) / h)) + 1)
-    contact, _ = contact_schedule(jnp.asarray(k * h)[:, None], Reference(1.0, 0.0, 1.0), gait)
+def first_swing_step(t: Task | str = "nominal-trot", gait: GaitConfig | None = None, h: float = H, robot=None) -> int:
+    """The first step (0-based) at which task t has a foot in the air (after the settle phase); -1: never."""
+    gait = gait_for(robot) if gait is None else gait
+    ref = reference(t, robot, gait)
+    if not float(ref.stepping):
+        return -1
+    k = np.arange(int(np.ceil((gait.settle_time + float(ref.stride_period)) / h)) + 1)
+    contact, _ = contact_schedule(jnp.asarray(k * h)[:, None], ref, gait)
     return int(k[np.argmax(np.asarray(contact).min(axis=-1) < 0.5)])
 
 
-def horizon_problem(names, steps: int, gait: GaitConfig, h: float = H) -> str | None:
-    """Why `steps` is too short for the trot tasks among `names` (no foot ever lifts), else None."""
-    first = first_swing_step(gait, h)
-    trots = [n for n in names if task(n).trot]
-    if trots and steps <= first:
+def horizon_problem(items, steps: int, gait: GaitConfig, h: float = H, robot=None) -> str | None:
+    """Why `steps` is too short for the stepping tasks among `items` (no foot ever lifts), else None."""
+    ts = [task(n, robot) for n in items]
+    late = [(t, first_swing_step(t, gait, h, robot)) for t in ts if t.stepping]
+    late = [(t, k) for t, k in late if steps <= k]
+    if late:
+        first = min(k for _, k in late)
         return (f"{steps} steps end before the first foot lifts (step {first + 1}, t = {first * h:.3f} s, after the "
-                f"{gait.settle_time:g} s settle): {', '.join(trots)} would only stand")
+                f"{gait.settle_time:g} s settle): {', '.join(t.name for t, _ in late)} would only stand")
     return None
+
+
+def task_set(given=None) -> tuple:
+    """The tasks a command runs: None → Table I; a path (str, a .toml file) → that task file's Tasks;
+    a sequence of names → those of Table I (checked)."""
+    if given is None:
+        return DEFAULT
+    if isinstance(given, (str, os.PathLike)):
+        return load(given)
+    tasks(given)  # checked
+    return tuple(given)
+
+
+def load(path) -> tuple[Task, ...]:
+    """The tasks of a task file (TOML: one [[task]] table per task, keys as Task's), every key checked."""
+    data = read_toml(path, "task file", ConfigError)
+    where = str(path)
+    unknown = sorted(set(data) - {"task"})
+    if unknown:
+        raise ConfigError(f"{where}: unknown key(s) {', '.join(unknown)}; a task file holds [[task]] tables")
+    entries = data.get("task")
+    if not isinstance(entries, list) or not entries:
+        raise ConfigError(f"{where}: no [[task]] table")
+    fields = {f.name for f in dataclasses.fields(Task)}
+    out = []
+    for i, e in enumerate(entries, 1):
+        name = e.get("name", f"#{i}")
+        bad = sorted(set(e) - fields)
+        if bad:
+            raise ConfigError(f"{where}: task {name}: unknown key(s) {', '.join(bad)}; valid: {', '.join(sorted(fields))}")
+        missing = [k for k in ("name", "gait") if k not in e]
+        if missing:
+            raise ConfigError(f"{where}: task {name}: missing key(s) {', '.join(missing)}")
+        try:
+            out.append(Task(**{"height": None, "speed": 0.0, "weight": 1.0, **e}))
+        except ConfigError as err:
+            raise ConfigError(f"{where}: {err}") from None
+    return tasks(out)

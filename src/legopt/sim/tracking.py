@@ -9,6 +9,8 @@ the foot sites — sphere centres — whose heights at the first step are the gr
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from ..control.planner import GaitConfig
@@ -18,19 +20,37 @@ from .tasks import H, Task
 SETTLE_CHECK = 0.5  # tracking figures count from this time on, s
 
 
-def stride_speeds(rec, gait: GaitConfig, h: float = H):
-    """Mean forward speed, measured and referenced, over each whole stride after settling."""
+def stride_speeds(rec, gait: GaitConfig, h: float = H, stride_period: float | None = None):
+    """Mean speed, measured and referenced, over each whole stride after settling: the base's travel
+    along the reference's travel over the stride (+x where the reference stays put), so a turning
+    task's arc is measured along itself."""
+    T = gait.stride_period if stride_period is None else stride_period
     t = np.asarray(rec.t)
-    x, xr = np.asarray(rec.q[:, 0]), np.asarray(rec.base_ref[:, 0])
+    xy, xyr = np.asarray(rec.q[:, :2]), np.asarray(rec.base_ref[:, :2])
     out = []
     start = gait.settle_time
-    while start + gait.stride_period <= t[-1] + 1e-9:
-        i, j = int(round(start / h)), int(round((start + gait.stride_period) / h))
+    while start + T <= t[-1] + 1e-9:
+        i, j = int(round(start / h)), int(round((start + T) / h))
         j = min(j, len(t) - 1)
         dt = t[j] - t[i]
-        out.append(((x[j] - x[i]) / dt, (xr[j] - xr[i]) / dt, t[i]))
-        start += gait.stride_period
+        d, dr = xy[j] - xy[i], xyr[j] - xyr[i]
+        n = np.linalg.norm(dr)
+        e = dr / n if n > 1e-9 else np.array([1.0, 0.0])
+        out.append((float(d @ e / dt), float(dr @ e / dt), float(t[i])))
+        start += T
     return out
+
+
+def heading_error_max_deg(rec, spec: Task, gait: GaitConfig, k0: int = 0) -> float:
+    """Largest |yaw − ψ_ref| from step k0 on, degrees; ψ_ref = Ω τ, τ the integral of the velocity ramp
+    (planner.base_reference, in closed form here)."""
+    q, t = np.asarray(rec.q, dtype=float), np.asarray(rec.t, dtype=float)
+    w, x, y, z = (q[:, 3 + i] for i in range(4))
+    yaw = np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
+    T, tv = gait.ramp_time, t - gait.settle_time
+    s = np.clip(tv / T, 0.0, 1.0)
+    psi = spec.yaw_rate * (T * s ** 4 * (2.5 - 3 * s + s * s) + np.maximum(tv - T, 0.0))
+    return float(np.degrees(np.abs(np.angle(np.exp(1j * (yaw - psi)))))[k0:].max())
 
 
 def stance_drift(rec):
@@ -70,8 +90,10 @@ def roll_pitch_deg(q):
     return np.degrees(np.stack([np.arctan2(r21, r22), np.arcsin(np.clip(-r20, -1.0, 1.0))], axis=-1))
 
 
-def tracking(rec, spec: Task, gait: GaitConfig, mu: float, h: float = H, nominal_speed: float = 0.4) -> dict:
-    """The figures of one task's record (see the module doc for the fields it reads)."""
+def tracking(rec, spec: Task, gait: GaitConfig, mu: float, h: float = H, nominal_speed: float = 0.4,
+             stride_period: float | None = None) -> dict:
+    """The figures of one task's record (see the module doc for the fields it reads); stride_period:
+    the task's (None: the gait's)."""
     q, tau, lam = (np.asarray(a) for a in (rec.q, rec.tau, rec.lam))
     n = len(q)
     if n == 0:
@@ -99,11 +121,13 @@ def tracking(rec, spec: Task, gait: GaitConfig, mu: float, h: float = H, nominal
         "qp_primal_residual_max": float(np.nanmax(np.asarray(rec.qp_primal))),
         "qp_failure": qp_failure(rec),
     }
-    strides = stride_speeds(rec, gait, h) if spec.trot else []
+    if spec.yaw_rate or spec.lateral_speed:
+        figures["heading_error_max_deg"] = heading_error_max_deg(rec, spec, gait, k0)
+    strides = stride_speeds(rec, gait, h, stride_period) if spec.stepping else []
     if strides:  # whole strides only: a short run may hold none
-        # tolerance: 10 % of the target speed; trotting in place gets 10 % of the nominal trot's speed
+        # tolerance: 10 % of the target speed; stepping in place gets 10 % of the nominal trot's speed
         figures["stride_speed_m_s"] = [round(v, 4) for v, _, _ in strides]
         figures["stride_speed_ref_m_s"] = [round(v, 4) for _, v, _ in strides]
         figures["stride_speed_error_max_m_s"] = float(max(abs(v - vr) for v, vr, _ in strides))
-        figures["stride_speed_tolerance_m_s"] = 0.1 * max(spec.speed, nominal_speed)
+        figures["stride_speed_tolerance_m_s"] = 0.1 * max(math.hypot(spec.speed, spec.lateral_speed), nominal_speed)
     return figures

@@ -198,10 +198,10 @@ def validate(robot: Robot, p, task: str = "nominal-trot", steps: int | None = No
     """
     wall0 = time.perf_counter()
     try:
-        tk.task(task, robot)
+        spec = tk.task(task, robot)
     except ValueError as e:
         raise ValidationError(str(e)) from None
-    steps = horizon(steps, duration)
+    steps = horizon(steps if steps is not None or duration is not None else spec.steps, duration)
     s = settings if settings.gait is not None else replace(settings, gait=tk.gait_for(robot))
     if not (isinstance(s.dt, (int, float)) and 0.0 < s.dt <= tk.H):
         raise ValidationError(f"time step dt = {s.dt} s must lie in (0, {tk.H}] s")
@@ -221,8 +221,8 @@ def validate(robot: Robot, p, task: str = "nominal-trot", steps: int | None = No
     assert set(foot_index) == set(foot_geoms(m)), "every foot site has its collision sphere"
     cs = connect_sites(m)
 
-    ctrl = controller(topo, robot.build(jnp.asarray(p)), s.wbc, s.gait, tk.H, tk.reference(task, robot),
-                      jnp.asarray(d.qpos[:3].copy()))
+    ref = tk.reference(spec, robot, s.gait, p, s.wbc)
+    ctrl = controller(topo, robot.build(jnp.asarray(p)), s.wbc, s.gait, tk.H, ref, jnp.asarray(d.qpos[:3].copy()))
     ps = pl.planner_init(jnp.asarray(d.site_xpos[foot_site].copy()))
     warn0 = warnings(d)
 
@@ -267,9 +267,9 @@ def validate(robot: Robot, p, task: str = "nominal-trot", steps: int | None = No
         cause += _singularity_note(traces, [lp.name for lp in topo.loops])
     metrics = _metrics(traces, topo.actuated_dofs)
     return ValidationResult(
-        robot=robot.name, params=dict(zip(robot.names, map(float, p))), task=task, dt=s.dt, integrator=s.integrator,
+        robot=robot.name, params=dict(zip(robot.names, map(float, p))), task=spec.name, dt=s.dt, integrator=s.integrator,
         duration=steps * tk.H, simulated=len(rows) * tk.H, fell=fell, fall_time=fall_time, cause=cause,
-        metrics=metrics, tracking=_tracking(traces, robot, task, s, tau_lim, topo.foot_radius),
+        metrics=metrics, tracking=_tracking(traces, robot, spec, s, tau_lim, topo.foot_radius, float(ref.stride_period)),
         wall_time_s=time.perf_counter() - wall0, traces=traces, tau_limit=tau_lim, foot_radius=topo.foot_radius,
         actuated_dofs=topo.actuated_dofs, gait=s.gait,
     )
@@ -330,12 +330,14 @@ def _metrics(tr: Trace, actuated_dofs) -> dict:
     return {k: float(v) for k, v in mt.all_metrics(jnp.asarray(tr.u), jnp.asarray(tr.tau), actuated_dofs).items()}
 
 
-def _tracking(tr: Trace, robot: Robot, task: str, s: Settings, tau_lim, foot_radius: float) -> dict:
+def _tracking(tr: Trace, robot: Robot, task, s: Settings, tau_lim, foot_radius: float,
+              stride_period: float | None = None) -> dict:
     """The shared tracking figures (sim.tracking) and MuJoCo's own: saturation, measured swing
     forces, QP failures, the time offset, how deep the feet sink."""
     if len(tr.t) == 0:
         return {}
-    out = tracking(tr, tk.task(task, robot), s.gait, s.wbc.mu, tk.H, tk.task("nominal-trot", robot).speed)
+    out = tracking(tr, tk.task(task, robot), s.gait, s.wbc.mu, tk.H, tk.task("nominal-trot", robot).speed,
+                   stride_period=stride_period)
     bad = ~converged(tr.qp_primal, tr.qp_dual)
     stance = tr.contact > 0.5
     out.update({

@@ -1,0 +1,157 @@
+"""Gaits and tasks as data (issue 20): contact schedules of every gait, the turning and bouncing base
+references, task files and their refusals, and the gaits run under the WBC in our simulator
+(MuJoCo: tests/test_validate.py's budget is spent on Table I; docs/results.md has every gait in
+MuJoCo)."""
+
+import json
+from pathlib import Path
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+import pytest
+
+from helpers import assert_one_line_error
+from legopt.cli import main
+from legopt.control import planner as pl
+from legopt.designs import get_robot
+from legopt.errors import ConfigError
+from legopt.sim import tasks as tk
+from legopt.sim.evaluate import evaluate
+
+GAITS_FILE = Path(__file__).parent.parent / "tasks" / "gaits.toml"
+CFG = pl.GaitConfig()
+
+
+def schedule(task, strides=5, n=40000):
+    """Contact flags and swing phases over whole strides after the settle."""
+    ref = tk.reference(task)
+    ts = CFG.settle_time + jnp.arange(n) * (strides * float(ref.stride_period) / n)
+    c, s = jax.vmap(lambda t: pl.contact_schedule(t, ref, CFG))(ts)
+    keep = np.ones(n, bool)
+    return np.asarray(c)[keep], np.asarray(s)[keep], ref
+
+
+def test_gait_contact_schedules():
+    c, _, ref = schedule(tk.Task("w", None, 0.3, "walk", 1.0))
+    assert c.sum(1).min() == 3 and c.sum(1).max() == 4  # at least three feet down, always
+    np.testing.assert_allclose(c.mean(0), float(ref.duty_factor), atol=1e-3)
+    starts = [np.argmax(np.diff(c[:, f]) < 0) for f in range(4)]  # first lift-off of each foot
+    order = np.argsort(starts).tolist()
+    order = order[order.index(2):] + order[:order.index(2)]
+    assert order == [2, 0, 3, 1]  # the lateral sequence HL, FL, HR, FR (after a hind foot, the front of its side)
+    c, _, _ = schedule(tk.Task("p", None, 0.4, "pace", 1.0))
+    assert np.array_equal(c[:, 0], c[:, 2]) and np.array_equal(c[:, 1], c[:, 3])  # same-side pairs
+    assert np.all((1 - c[:, 0]) * (1 - c[:, 1]) == 0)
+    c, _, _ = schedule(tk.Task("b", None, 0.4, "bound", 1.0))
+    assert np.array_equal(c[:, 0], c[:, 1]) and np.array_equal(c[:, 2], c[:, 3])  # front pair, hind pair
+    c, _, ref = schedule(tk.Task("k", None, 0.3, "pronk", 1.0))
+    assert all(np.array_equal(c[:, 0], c[:, f]) for f in range(4)) and c.sum(1).min() == 0  # flight
+    np.testing.assert_allclose((c.sum(1) == 0).mean(), 1 - float(ref.duty_factor), atol=1e-3)
+
+
+def _derivatives(f, t, eps=1e-6):
+    return (f(t + eps) - f(t - eps)) / (2 * eps)
+
+
+@pytest.mark.parametrize("yaw_rate, lateral", [(0.5, 0.0), (0.0, 0.2), (-0.8, 0.1)])
+def test_turning_reference_is_consistent(yaw_rate, lateral):
+    """The base reference's velocity and acceleration are the time derivatives of its position and
+    velocity, its heading rate that of its heading, and its velocity points along the heading."""
+    ref = tk.reference(tk.Task("t", None, 0.4, "trot", 1.0, lateral_speed=lateral, yaw_rate=yaw_rate))
+    base0 = jnp.array([0.1, -0.2, 0.48])
+    br = jax.jit(lambda t: pl.base_reference(t, ref, CFG, base0))
+    for t in (0.7, 1.1, 2.0, 3.9):
+        b = br(t)
+        np.testing.assert_allclose(_derivatives(lambda s: br(s).pos, t), b.vel, atol=1e-7)
+        np.testing.assert_allclose(_derivatives(lambda s: br(s).vel, t), b.acc, atol=1e-6)
+        np.testing.assert_allclose(_derivatives(lambda s: br(s).rpy, t), b.omega, atol=1e-7)
+        psi = float(b.rpy[2])
+        body = np.array([[np.cos(psi), np.sin(psi)], [-np.sin(psi), np.cos(psi)]]) @ np.asarray(b.vel[:2])
+        np.testing.assert_allclose(body / np.linalg.norm(body), np.array([0.4, lateral]) / np.hypot(0.4, lateral),
+                                   atol=1e-12)
+    late = br(4.0)  # after the ramp: the commanded yaw rate
+    np.testing.assert_allclose(late.omega[2], yaw_rate, atol=1e-12)
+
+
+def test_straight_reference_is_unchanged():
+    """With no turn and no lateral speed the path is x = V τ exactly (Table I's runs stay bit for bit)."""
+    ref = tk.reference("nominal-trot")
+    b = pl.base_reference(2.3, ref, CFG, jnp.array([0.0, 0.0, 0.48]))
+    T, tv = CFG.ramp_time, 2.3 - CFG.settle_time
+    assert float(b.pos[0]) == 0.4 * (T * 0.5 + (tv - T)) and float(b.pos[1]) == 0.0 and float(b.rpy[2]) == 0.0
+
+
+def test_bounce_profile_is_ballistic():
+    """A gait with flight: the height offset is C¹, falls freely in flight, has zero stride mean."""
+    ref = tk.reference(tk.Task("k", None, 0.0, "pronk", 1.0))
+    T, d = float(ref.stride_period), float(ref.duty_factor)
+    t0 = CFG.settle_time + 3 * T  # after the fade-in: full amplitude
+    ts = t0 + np.linspace(0.0, T, 2001)[:-1]
+    z, vz, az = (np.asarray(a) for a in jax.vmap(lambda t: pl.bounce_profile(t, ref, CFG))(jnp.asarray(ts)))
+    flight = (ts - t0) / T >= d
+    np.testing.assert_allclose(az[flight], -9.81)
+    assert abs(z.mean()) < 1e-6 and np.abs(np.diff(z)).max() < 1e-3 and np.abs(np.diff(vz)).max() < 0.01
+    np.testing.assert_allclose(vz[np.argmax(flight)], 0.5 * 9.81 * (1 - d) * T, rtol=1e-2)  # take-off speed
+
+
+def test_gaits_file_loads():
+    ts = tk.load(GAITS_FILE)
+    assert [t.gait for t in ts] == ["walk", "trot", "pace", "bound", "pronk", "trot"]
+    assert ts[-1].yaw_rate > 0 and all(t.height is None and t.steps == tk.N for t in ts)
+
+
+@pytest.mark.parametrize("body, culprit", [
+    ('[[task]]\nname = "a"\ngait = "gallop"\n', "unknown gait 'gallop'"),
+    ('[[task]]\nname = "a"\ngait = "walk"\nduty_factor = 0.6\n', "walk needs duty_factor ≥ 0.75"),
+    ('[[task]]\nname = "a"\ngait = "trot"\nduty_factor = 1.2\n', "duty_factor = 1.2 must lie in (0, 1)"),
+    ('[[task]]\nname = "a"\ngait = "trot"\nspeed = nan\n', "speed = nan is not a finite number"),
+    ('[[task]]\nname = "a"\ngait = "trot"\nyaw_rate = inf\n', "yaw_rate = inf is not a finite number"),
+    ('[[task]]\nname = "a"\ngait = "trot"\nspeeed = 0.3\n', "unknown key(s) speeed"),
+    ('[[task]]\nname = "a"\ngait = "stand"\nspeed = 0.3\n', "a stand cannot move"),
+    ('[[task]]\nname = "a"\ngait = "trot"\n[[task]]\nname = "b"\ngait = "trot"\nduration = 2.0\n',
+     "different durations"),
+    ('[[task]]\nname = "a"\ngait = "trot"\n[[task]]\nname = "a"\ngait = "walk"\n', "a given twice"),
+    ('[[tasks]]\nname = "a"\n', "unknown key(s) tasks"),
+])
+def test_bad_task_files_are_refused(tmp_path, capsys, body, culprit):
+    f = tmp_path / "tasks.toml"
+    f.write_text(body)
+    with pytest.raises(ConfigError, match=None) as e:
+        tk.load(f)
+    assert culprit in str(e.value)
+    assert_one_line_error(main, ["evaluate", "--robot", "dog-v2", "--tasks", str(f), "--steps", "5"], capsys, culprit)
+
+
+def test_task_file_cli(tmp_path, capsys):
+    """simulate picks a task of a file; evaluate runs them all; unknown names are one line."""
+    assert main(["simulate", "--robot", "dog-v2", "--tasks", str(GAITS_FILE), "--task", "walk", "--steps", "80",
+                 "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert d["task"] == "walk" and d["steps"] == 80 and d["tracking"]["finite"]
+    assert_one_line_error(main, ["simulate", "--robot", "dog-v2", "--tasks", str(GAITS_FILE), "--task", "gallop"],
+                          capsys, "no task 'gallop'")
+    assert_one_line_error(main, ["simulate", "--robot", "dog-v2", "--task", "gallop"], capsys, "unknown task 'gallop'")
+
+
+@pytest.fixture(scope="module")
+def dog_v2_gaits():
+    """Dog V2 on walk, pace and the turning trot, the whole 508 steps (one batch of rollouts)."""
+    ts = {t.name: t for t in tk.load(GAITS_FILE)}
+    robot = get_robot("dog-v2")
+    res = evaluate(robot, robot.defaults(), tasks=(ts["walk"], ts["pace"], ts["turning-trot"], ts["trot"]))
+    res.pop("trajectories")
+    return res["tasks"]
+
+
+@pytest.mark.parametrize("name, height_tol", [("walk", 2e-3), ("turning-trot", 2e-3), ("pace", 6e-3)])
+def test_gaits_track(dog_v2_gaits, name, height_tol):
+    """Walk and the turning trot within the trot's tolerances; pace within 6 mm of height (two same-side
+    point feet hold the body with a 0.5 s stride: measured 5.1 mm, during the first strides)."""
+    f = dog_v2_gaits[name]["tracking"]
+    assert f["finite"] and f["qp_failure"] is None
+    assert f["height_error_max_m"] < height_tol and f["roll_pitch_max_deg"] < 1.0
+    assert f["stride_speed_error_max_m_s"] <= f["stride_speed_tolerance_m_s"]
+    assert f["stance_drift_max_m"] < 1e-3 and f["torque_max_Nm"] <= 60.0 + 1e-9
+    if name == "turning-trot":
+        assert f["heading_error_max_deg"] < 1.0
