@@ -155,3 +155,20 @@ def test_gaits_track(dog_v2_gaits, name, height_tol):
     assert f["stance_drift_max_m"] < 1e-3 and f["torque_max_Nm"] <= 60.0 + 1e-9
     if name == "turning-trot":
         assert f["heading_error_max_deg"] < 1.0
+
+
+def test_run_file_takes_a_task_file_and_control_parameters(tmp_path):
+    """A run file's tasks = "FILE" (relative to it) and control = [...] resolve to the file's Tasks and a
+    robot with those parameters; config.json round-trips both."""
+    from legopt.optimize.config import RunConfig, load_config, run_config
+    from legopt.optimize.run_file import read_run_file, resolve
+
+    (tmp_path / "t.toml").write_text('[[task]]\nname = "w"\ngait = "walk"\nspeed = 0.2\n')
+    f = tmp_path / "run.toml"
+    f.write_text('robot = "dog-v2"\ntasks = "t.toml"\ncontrol = ["stride_period", "w_torque"]\nout = "r"\n')
+    cfg = resolve(read_run_file(f))
+    assert [t.name for t in cfg.spec.tasks] == ["w"] and cfg.robot.control == ("stride_period", "w_torque")
+    assert cfg.p0[-2] == 1.0  # the walk's stride, the default of its stride_period
+    back = load_config(json.loads(json.dumps(run_config(cfg, tmp_path))), str(tmp_path / "config.json"))
+    assert isinstance(back, RunConfig) and back.spec == cfg.spec and back.robot is cfg.robot
+    np.testing.assert_array_equal(back.p0, cfg.p0)
