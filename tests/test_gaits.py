@@ -132,6 +132,10 @@ def test_task_file_cli(tmp_path, capsys):
     assert_one_line_error(main, ["simulate", "--robot", "dog-v2", "--tasks", str(GAITS_FILE), "--task", "gallop"],
                           capsys, "no task 'gallop'")
     assert_one_line_error(main, ["simulate", "--robot", "dog-v2", "--task", "gallop"], capsys, "unknown task 'gallop'")
+    assert main(["validate", "--robot", "dog-v2", "--tasks", str(GAITS_FILE), "--task", "all", "--steps", "40",
+                 "--json"]) == 0  # MuJoCo, every task of the file
+    d = json.loads(capsys.readouterr().out)
+    assert list(d["tasks"]) == [t.name for t in tk.load(GAITS_FILE)] and not any(r["fell"] for r in d["tasks"].values())
 
 
 @pytest.fixture(scope="module")
