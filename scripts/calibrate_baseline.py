@@ -58,7 +58,10 @@ def main():
         return losses * jnp.array([1.0, -1.0, 1.0])  # SMAV, PQ, PZR
 
     target = jnp.array([PAPER["smav"], PAPER["pq"], PAPER["pzr"]])
-    cost = lambda x: 0.5 * jnp.sum(((metrics(x) - target) / SCALE) ** 2)  # noqa: E731
+
+    def cost(x):
+        return 0.5 * jnp.sum(((metrics(x) - target) / SCALE) ** 2)
+
     cost_and_grad = jax.jit(jax.value_and_grad(cost))
     log = []
 
@@ -80,15 +83,15 @@ def main():
         record(x, "screen")
     screened = sorted((e for e in log if e["cost"] is not None), key=lambda e: e["cost"])[:args.polish]
     fits = []
+    span = U - L
+
+    def fun(z):  # range-scaled variables, as optimize/ does
+        c, g = cost_and_grad(jnp.asarray(L + z * span))
+        c, g = float(c), np.asarray(g) * span
+        return (c, g) if np.isfinite(c) and np.all(np.isfinite(g)) else (1e3, np.zeros_like(g))
+
     for e in screened:
         z0 = np.array([e["x"][c] for c in CONSTANTS])
-        span = U - L
-
-        def fun(z):  # range-scaled variables, as optimize/ does
-            c, g = cost_and_grad(jnp.asarray(L + z * span))
-            c, g = float(c), np.asarray(g) * span
-            return (c, g) if np.isfinite(c) and np.all(np.isfinite(g)) else (1e3, np.zeros_like(g))
-
         fit = minimize(fun, (z0 - L) / span, jac=True, method="L-BFGS-B", bounds=[(0, 1)] * len(CONSTANTS),
                        options={"maxiter": args.max_iter})
         record(L + fit.x * span, "polished")

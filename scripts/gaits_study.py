@@ -41,8 +41,9 @@ def main():
 
 
 def table(out) -> str:
-    rows = ["| robot | gait | engine | PZR (W) | height err (mm) | roll/pitch (°) | stride speed err / tol (m/s) "
-            "| heading err (°) | τ max (N m) | stance drift (mm) | fell |", "|" + " --- |" * 11]
+    head = ("| robot | gait | engine | PZR (W) | height err (mm) | roll/pitch (°) | stride speed err / tol (m/s) "
+            "| heading err (°) | τ max (N m) | stance drift (mm) | fell |")
+    rows = [head, "|" + " --- |" * 11]
     for robot, v in out.items():
         for task in v["legopt"]:
             for eng in ("legopt", "mujoco"):

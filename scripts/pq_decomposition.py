@@ -68,7 +68,8 @@ def main():
     args = ap.parse_args()
     robot = get_robot(args.robot)
     if args.calibration:
-        constants = json.loads(open(args.calibration).read())["best"]["x"]
+        with open(args.calibration) as f:
+            constants = json.load(f)["best"]["x"]
         robot = with_control(robot, tuple(constants), tk.DEFAULT)
         p = robot.vector(constants)
     else:
@@ -97,7 +98,9 @@ def main():
             res = evaluate(v3, v3.vector(v3.presets[name]))
             tr = res.pop("trajectories")
             parts = [decompose(tr.u[i], tr.tau[i], tr.contact[i], v3.topology) for i in range(len(tk.DEFAULT))]
-            mean = lambda k: sum(w[t] * d[k] for t, d in zip(tk.DEFAULT, parts)) / sum(w.values())  # noqa: E731
+            def mean(k, parts=parts):
+                return sum(w[t] * d[k] for t, d in zip(tk.DEFAULT, parts)) / sum(w.values())
+
             initial[name] = {"pq": mean("pq"), "within_leg": mean("within_leg_stance") + mean("within_leg_swing")}
             print(f"  {name}: PQ {initial[name]['pq']:.1f}, within-leg {initial[name]['within_leg']:.1f}")
     with open(args.out, "w") as f:

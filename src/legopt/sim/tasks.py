@@ -187,10 +187,10 @@ def reference(items, robot=None, gait: GaitConfig | None = None, p=None, wbc=Non
     rows = []
     for t in ts:
         n = planner_numbers(t, robot, gait)
-        rows.append(dict(height=robot.nominal_height if t.height is None and robot is not None else
-                         (REFERENCE_HEIGHT if t.height is None else t.height),
-                         velocity=t.speed, stepping=float(t.stepping), lateral=t.lateral_speed, yaw_rate=t.yaw_rate,
-                         bounce=float(gaits.gait(t.gait).flight), wbc_scale=(1.0,) * 4, **n))
+        stance = REFERENCE_HEIGHT if robot is None else robot.nominal_height
+        rows.append(dict(height=stance if t.height is None else t.height, velocity=t.speed, stepping=float(t.stepping),
+                         lateral=t.lateral_speed, yaw_rate=t.yaw_rate, bounce=float(gaits.gait(t.gait).flight),
+                         wbc_scale=(1.0,) * 4, **n))
     arr = lambda k: jnp.asarray(rows[0][k] if single else [r[k] for r in rows], dtype=float)  # noqa: E731
     ref = Reference(**{k: arr(k) for k in Reference._fields})
     if p is not None and robot is not None and robot.control:
