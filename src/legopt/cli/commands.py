@@ -217,8 +217,7 @@ def _resume_conflicts(args, cfg) -> list[str]:
 
     """Command-line options that differ from the stored run's configuration (given ones only)."""
     stored = {"--robot": cfg.robot.name, "--metric": cfg.spec.metric, "--steps": cfg.spec.steps,
-              "--tasks": tk.task_set(tk.names(cfg.spec.tasks)) if all(isinstance(t, str) for t in cfg.spec.tasks)
-              else cfg.spec.tasks, "--fix": tuple(sorted(cfg.fixed)), "--control": tuple(cfg.robot.control),
+              "--tasks": tuple(cfg.spec.tasks), "--fix": tuple(sorted(cfg.fixed)), "--control": tuple(cfg.robot.control),
               "--max-iter": cfg.options.max_iter, "--mode": cfg.options.mode,
               "--task-workers": cfg.options.task_workers}
     given = {"--robot": None if args.robot is None else get_robot(args.robot).name, "--metric": args.metric,
