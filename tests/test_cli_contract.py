@@ -102,7 +102,16 @@ def test_bad_design_files(bad, capsys):
     refused(["info", "--design", str(bad / "latin1.json")], bad, capsys, "is not UTF-8")
     refused(["validate", "--stride-plot", str(bad / "latin1.json"), "--out", str(bad / "f.png")], bad, capsys, "UTF-8")
     refused(["optimize", "--init", str(bad / "abc.json"), "--out", str(bad / "run")], bad, capsys, "is not a number")
-    refused(["info", "--design", str(bad / "missing.json")], bad, capsys, "cannot read design file")
+    refused(["info", "--design", str(bad / "missing.json")], bad, capsys,
+            [str(bad / "missing.json"), "no such design file, and not a preset of dog-v3", "V3-PZR"])
+
+
+def test_design_may_name_a_preset(capsys):
+    """--design V3-PZR is the preset's design, as --init V3-PZR is for optimize."""
+    robot = get_robot("dog-v3")
+    assert main(["info", "--design", "paper:V3-PZR", "--json"]) == 0
+    params = json.loads(capsys.readouterr().out)["params"]
+    assert params == pytest.approx(dict(zip(robot.names, robot.vector(robot.presets["paper:V3-PZR"]))), abs=0)
 
 
 def test_output_paths_are_checked_before_the_work(bad, capsys):

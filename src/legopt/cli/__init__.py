@@ -73,7 +73,8 @@ def build_parser() -> argparse.ArgumentParser:
         p = sub.add_parser(name, help=help)
         if design:
             p.add_argument("--robot", default=DEFAULT_ROBOT, help=f"{robots} (default {DEFAULT_ROBOT})")
-            p.add_argument("--design", default=None, help='JSON design file {"robot": ..., "params": {...}} (SI units)')
+            p.add_argument("--design", default=None, help='JSON design file {"robot": ..., "params": {...}} (SI units), '
+                                'or a preset of the robot (legopt info lists them)')
         p.add_argument("--json", action="store_true", help="machine-readable output (strict JSON)")
         p.add_argument("--progress", choices=("auto", "always", "never"), default="auto",
                        help="progress messages on stderr (auto: on a terminal, and not with --json)")

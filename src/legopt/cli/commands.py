@@ -12,8 +12,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ..designs import get_robot, load_design, read_design_file
-from ..errors import ConfigError
+from ..designs import Design, get_robot, load_design, read_design_file
+from ..errors import ConfigError, DesignError
 from ..progress import first_use, silent
 from ..sim import tasks as tk
 from .paths import Outputs
@@ -25,17 +25,24 @@ def _tasks(args):
 
 
 def _design(args, tasks=None):
-    """The --design on --robot; with --control, and any control parameters the design file names
-    (a co-design run's design.json), appended to the robot's parameters (sim/control.py)."""
+    """The --design on --robot (a design file, or one of the robot's presets: V3-PZR, paper:V3-PZR, …);
+    with --control, and any control parameters the design file names (a co-design run's design.json),
+    appended to the robot's parameters (sim/control.py)."""
     from ..sim.control import NAMES, with_control
 
     robot = get_robot(args.robot)
     control = list(getattr(args, "control", None) or ())
-    if args.design:
+    preset = bool(args.design) and not Path(args.design).exists()
+    if preset and args.design not in robot.presets:
+        raise DesignError(f"--design {args.design}: no such design file, and not a preset of {robot.name} "
+                          f"(presets: {', '.join(robot.presets) or 'none'})")
+    if args.design and not preset:
         params = read_design_file(args.design).get("params", {})
         control += [n for n in params if n not in robot.names and n.rpartition(".")[2] in NAMES]
     robot = with_control(robot, tuple(dict.fromkeys(control)), _tasks(args) if tasks is None else tasks,
                          tk.gait_for(robot))
+    if preset:
+        return Design(robot, robot.vector(robot.presets[args.design]), frozenset())
     return load_design(robot, args.design)
 
 
