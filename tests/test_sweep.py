@@ -125,3 +125,13 @@ def test_multi_start(tmp_path, capsys):
     assert [s["L"] for s in again["starts"]] == [s["L"] for s in d["starts"]]
     assert main(args[:-4] + ["--starts", "3", "--out", str(tmp_path / "ms"), "--resume"]) == 2
     assert "holds 2 starts" in capsys.readouterr().err
+
+    # the report shows the best start, every start's outcome and the spread
+    assert main(["report", str(tmp_path / "ms"), "--no-mujoco", "--out", str(tmp_path / "rep"), "--json"]) == 0
+    rep = json.loads(capsys.readouterr().out)
+    (name, run), = rep["runs"].items()
+    assert name == f"ms/{d['best']}" and run["best_start"] == d["best"]
+    assert {k: v["L"] for k, v in run["starts"].items()} == {s["name"]: s["L"] for s in d["starts"]}
+    assert run["spread"] == d["spread"]
+    page = (tmp_path / "rep" / "index.html").read_text()
+    assert "Multi-start" in page and all(s["name"] in page for s in d["starts"])

@@ -444,8 +444,20 @@ def report(args, outputs: Outputs) -> dict:
     return {"out": str(index), "bytes": len(page.encode()), "sections": list(SECTIONS), "wall_time_s": data["wall_s"],
             "runs": {r["view"].name: {"state": r["view"].state, "shown_as_optimized": r["view"].best_label,
                                       "missing": r["missing"], "table": r["comparison"]["rows"],
-                                      "mujoco_falls": {d.role: d.falls for d in r["designs"]}}
+                                      "mujoco_falls": {d.role: d.falls for d in r["designs"]},
+                                      **_starts_summary(r["view"])}
                      for r in data["runs"]}}
+
+
+def _starts_summary(view) -> dict:
+    """A multi-start's starts as the report read them (empty for a single run)."""
+    from ..optimize.starts import spread_of
+
+    if view.starts is None:
+        return {}
+    ms = view.starts
+    return {"starts": {v.name: {"state": v.state, "L": v.best_L} for v in ms.runs}, "best_start": ms.best,
+            "spread": spread_of(ms.values)}
 
 
 def _design_file_label(path: str) -> str:

@@ -9,6 +9,8 @@ import html
 import json
 from datetime import datetime, timezone
 
+import numpy as np
+
 from .. import __version__
 from ..optimize.objective import task_weights
 from ..sim import tasks as tk
@@ -61,6 +63,45 @@ def _status(run) -> str:
         txt = (f"{len(v.iterations)} iterations and {len(v.evaluations)} evaluations ({len(v.evaluations) - n_ok} "
                f"refused) so far")
     return f'<p><b>{_e(v.name)}</b>: <span class="state-{v.state}">{v.state}</span> — {txt}</p>'
+
+
+def _starts(run, runs) -> str:
+    """A multi-start's starts: each one's objective from its initial design to its optimum (or best so far),
+    the spread, and the best start against the other runs of the same problem in this report."""
+    v, ms = run["view"], run["view"].starts
+    if ms is None:
+        return ""
+    best = v.best_L
+    rows = []
+    for s in ms.runs:
+        L0 = s.iterations[0]["L"] if s.iterations else None
+        own = ' class="own"' if s.name == ms.best else ""
+        rows.append(f'<tr{own}><td>{_e(s.name)}</td>'
+                    f'<td class="state-{s.state}">{_e(s.result["status"] if s.result else s.state)}</td>'
+                    f'<td class="n">{len(s.iterations) - 1 if s.iterations else 0}</td><td class="n">{_num(L0)}</td>'
+                    f'<td class="n">{_num(s.best_L)}</td><td class="n">'
+                    + ("" if s.best_L is None or not best else f"{(s.best_L - best) / abs(best):+.1%}") + "</td></tr>")
+    vals = ms.values
+    spread = (f"best {_num(min(vals))}, median {_num(float(np.median(vals)))}, worst {_num(max(vals))}: the optima "
+              f"spread by {(max(vals) - min(vals)) / max(abs(min(vals)), 1e-12):.1%} of the best") if vals else ""
+    drawn = ("Latin hypercube in the bounds" if ms.method == "lhs" else "perturbations of the initial design")
+    same = [r["view"] for r in runs if r["view"].starts is not ms and _same_problem(r["view"], v)
+            and r["view"].best_L is not None]
+    against = "".join(f"<li>{_e(o.name)}: {_num(o.best_L)} → the best start is {(best - o.best_L) / abs(o.best_L):+.1%}"
+                      f"{'' if o.state == 'finished' else ' (that run has not finished)'}</li>"
+                      for o in same if best is not None)
+    return (f'<p>Multi-start <code>{_e(ms.path.name)}</code>: {len(ms.runs)} starts ({drawn}, seed {ms.seed}); '
+            f'this page shows the best, <b>{_e(ms.best)}</b>. {spread}.</p>'
+            '<table><tr><th>start</th><th>status</th><th>iterations</th><th>L initial</th><th>L optimized</th>'
+            f'<th>vs the best</th></tr>{"".join(rows)}</table>'
+            + (f"<p>Against the other runs of the same problem here ({v.config.spec.metric.upper()}, same robot, "
+               f"tasks and free parameters):</p><ul>{against}</ul>" if against else ""))
+
+
+def _same_problem(a, b) -> bool:
+    ca, cb = a.config, b.config
+    return (ca.robot.name == cb.robot.name and ca.spec.metric == cb.spec.metric and set(ca.fixed) == set(cb.fixed)
+            and tk.names(ca.spec.tasks) == tk.names(cb.spec.tasks) and ca.spec.steps == cb.spec.steps)
 
 
 def _configuration(run) -> str:
@@ -262,7 +303,7 @@ def render(report: dict) -> str:
              f'<p class="note">legopt {__version__}, made {datetime.now(timezone.utc):%Y-%m-%d %H:%M} UTC in '
              f'{report["wall_s"]:.0f} s. Every figure on this page was computed from the run folders named above: the '
              f'designs were rolled out again in our simulator{" and in MuJoCo" if report["mujoco"] else ""}.</p>',
-             '<section id="status"><h2>Status</h2>' + "".join(_status(r) for r in runs)
+             '<section id="status"><h2>Status</h2>' + "".join(_status(r) + _starts(r, runs) for r in runs)
              + "".join(f'<p class="missing">{_e(m)}</p>' for m in missing) + "</section>",
              '<section id="configuration"><h2>Configuration</h2>' + "".join(_configuration(r) for r in runs) + "</section>",
              '<section id="comparison"><h2>Initial and optimized (Table II)</h2>' + _comparison(runs) + "</section>"]

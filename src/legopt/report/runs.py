@@ -1,12 +1,15 @@
 """What a run folder holds, for a report: finished, still running or stopped (killed), and the
 designs to show — the initial one and the optimized one, or the best accepted iterate so far.
-Read-only: a report never writes into a run folder, and never waits for a running one.
+A multi-start folder (`legopt optimize --starts K`: start-01 … and starts.json) is shown as its
+best start, with every start's outcome beside it. Read-only: a report never writes into a run
+folder, and never waits for a running one.
 """
 
 from __future__ import annotations
 
 import fcntl
-from dataclasses import dataclass
+import json
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -26,6 +29,11 @@ class RunView:
     evaluations: tuple[dict, ...]  # evaluations.jsonl (the journal)
     best: dict | None  # the iteration record shown as "optimized": the final design, or the best so far
     missing: tuple[str, ...]  # what the report cannot show, and why
+    starts: StartsView | None = None  # the multi-start this run is the best start of
+
+    @property
+    def best_L(self) -> float | None:
+        return None if self.best is None else self.best.get("L")
 
     @property
     def p_initial(self) -> np.ndarray:
@@ -80,8 +88,46 @@ def read_run(path) -> RunView:
     return RunView(Path(path), Path(path).resolve().name, cfg, state, result, iters, evals, best, tuple(missing))
 
 
+@dataclass(frozen=True)
+class StartsView:
+    """A multi-start folder: how its starts were drawn, and each start's run as it stands now."""
+
+    path: Path
+    method: str  # "lhs" or "perturb"
+    seed: int
+    runs: tuple[RunView, ...]  # start-01 …, in order
+    best: str  # the start with the lowest L so far (the first start while none has an iterate)
+
+    @property
+    def values(self) -> list[float]:
+        return [v.best_L for v in self.runs if v.best_L is not None]
+
+
+def read_starts(path) -> StartsView:
+    """The multi-start folder at `path` (starts.json names its starts; each start's folder says how it stands)."""
+    index = Path(path) / "starts.json"
+    try:
+        data = json.loads(index.read_text(encoding="utf-8"))
+        names = [s["name"] for s in data["starts"]]
+    except (OSError, ValueError, KeyError, TypeError) as e:
+        raise RunError(f"{index}: not a multi-start index ({e})") from None
+    runs = tuple(read_run(Path(path) / n) for n in names if (Path(path) / n / "config.json").is_file())
+    if not runs:
+        raise RunError(f"{path}: a multi-start folder whose starts have not begun (no start-NN/config.json)")
+    scored = [v for v in runs if v.best_L is not None]
+    best = min(scored, key=lambda v: v.best_L).name if scored else runs[0].name
+    return StartsView(Path(path), str(data.get("method")), int(data.get("seed", 0)), runs, best)
+
+
 def read_runs(paths) -> list[RunView]:
-    views = [read_run(p) for p in paths]
+    views = []
+    for p in paths:
+        if (Path(p) / "starts.json").is_file() and not (Path(p) / "config.json").exists():
+            ms = read_starts(p)
+            best = next(v for v in ms.runs if v.name == ms.best)
+            views.append(replace(best, name=f"{Path(p).resolve().name}/{best.name}", starts=ms))
+        else:
+            views.append(read_run(p))
     names = [v.name for v in views]
     dup = sorted({n for n in names if names.count(n) > 1})
     if dup:
