@@ -1,6 +1,7 @@
-"""One evaluation's tasks on two worker processes (optimize/split.py): the shares add up to the
-one-process L, aux and gradient; a design refused at its stance is refused before any worker runs;
-an optimization with --task-workers 2 runs through."""
+"""Work on two worker processes (optimize/split.py). One evaluation's tasks: the shares add up to
+the one-process L, aux and gradient; a design refused at its stance is refused before any worker
+runs; an optimization with --task-workers 2 runs through. A batch of designs (DesignPool): the
+same records as Objective.many in one process, in order, refused stances included."""
 
 from __future__ import annotations
 
@@ -13,7 +14,7 @@ from legopt.cli import main
 from legopt.designs import get_robot
 from legopt.errors import InfeasibleDesignError
 from legopt.optimize.objective import ObjectiveSpec, make_objective
-from legopt.optimize.split import SplitObjective, groups
+from legopt.optimize.split import DesignPool, SplitObjective, groups
 
 
 def test_groups():
@@ -50,3 +51,20 @@ def test_optimize_with_task_workers(tmp_path, capsys):
     res = json.loads(capsys.readouterr().out)
     assert res["iterations"] == 1 and res["final"]["L"] < res["initial"]["L"]
     assert json.loads((out / "config.json").read_text())["options"]["task_workers"] == 2
+
+
+def test_design_pool_equals_one_process():
+    robot = get_robot("dog-v2-femur")
+    obj = make_objective(robot, ObjectiveSpec(metric="pzr", steps=60, tasks=("stand", "nominal-trot")),
+                         robot.defaults())
+    X = np.array([[0.15], [0.2], [0.05], [0.3]])  # 0.05 m: cannot reach the stance depth
+    one = obj.many(X, grad=True)
+    with DesignPool(obj, 2) as pool:
+        two = pool.many(X, grad=True)
+        assert len(pool.many(X[:1])) == 1  # fewer rows than workers
+    assert len(two) == len(X) and "stance depth" in two[2]["error"] and "error" in one[2]
+    for a, b in zip(one, two):
+        if "error" in a:
+            continue
+        assert abs(b["L"] - a["L"]) <= 1e-12 * abs(a["L"])
+        assert np.abs(b["grad"] - a["grad"]).max() <= 1e-10 * np.abs(a["grad"]).max()

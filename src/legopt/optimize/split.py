@@ -1,5 +1,7 @@
-"""One evaluation's tasks split across worker processes: L and its reverse gradient of one design
-on both cores (`Options.task_workers`).
+"""Evaluations split across worker processes: one evaluation's tasks (`TaskSplit`: L and its
+reverse gradient of one design on both cores, `Options.task_workers`), or a batch of designs
+(`DesignPool`: `Objective.many` with each worker taking its share of the rows — a population
+method's generation, a screening batch).
 
 L = Σ_t w_t loss_t / Σ_t w_t + scale · barrier, the barrier a mean over all tasks' steps and
 loops. Over a partition of the tasks into groups g, each worker rolls out its group and returns
@@ -61,6 +63,19 @@ def _worker(conn, robot_key, spec, tasks, parts):
             conn.send(e)
 
 
+def _stop(conns, procs):
+    """Ask the workers to end, and end those that do not."""
+    for c in conns:
+        try:
+            c.send(None)
+        except (BrokenPipeError, OSError):
+            pass
+    for p in procs:
+        p.join(timeout=5)
+        if p.is_alive():
+            p.kill()
+
+
 class TaskSplit:
     """L, aux and ∇L (full parameter vector) of a design, its tasks split over `n` worker processes."""
 
@@ -98,15 +113,7 @@ class TaskSplit:
         return value, aux, grad
 
     def close(self):
-        for c in self.conns:
-            try:
-                c.send(None)
-            except (BrokenPipeError, OSError):
-                pass
-        for p in self.procs:
-            p.join(timeout=5)
-            if p.is_alive():
-                p.kill()
+        _stop(self.conns, self.procs)
 
 
 class SplitObjective:
@@ -129,3 +136,61 @@ class SplitObjective:
 
     def close(self):
         self.pool.close()
+
+
+def _many_worker(conn, robot_key, spec, base, fixed):
+    import legopt  # noqa: F401  (x64, the compile cache)
+
+    from ..designs import from_key
+    from .objective import make_objective
+
+    obj = make_objective(from_key(robot_key), spec, base, fixed)
+    while True:
+        msg = conn.recv()
+        if msg is None:
+            return
+        try:
+            conn.send(obj.many(*msg))
+        except Exception as e:  # noqa: BLE001  (sent back: the caller raises it)
+            conn.send(e)
+
+
+class DesignPool:
+    """`Objective.many` on `n` worker processes, spawned once (each compiles or loads its own batched
+    rollout): the rows of X are cut into n near-equal contiguous shares, one a worker, and the
+    answers come back in order. Two workers give 1.8–1.9× the designs per second of one process on
+    a 2-core machine (benchmarks/batch.py): one design's rollout leaves the second core mostly idle."""
+
+    def __init__(self, obj, n: int = 2):
+        from ..designs import robot_key
+
+        self.obj = obj
+        ctx = mp.get_context("spawn")  # a forked child would inherit XLA's threads mid-flight
+        self.conns, self.procs = [], []
+        for _ in range(max(1, n)):
+            a, b = ctx.Pipe()
+            proc = ctx.Process(target=_many_worker, daemon=True,
+                               args=(b, robot_key(obj.robot), obj.spec, np.asarray(obj.base), obj.fixed))
+            proc.start()
+            self.conns.append(a)
+            self.procs.append(proc)
+
+    def many(self, X, grad: bool = False) -> list[dict]:
+        X = np.atleast_2d(np.asarray(X, dtype=float))
+        shares = [s for s in np.array_split(np.arange(len(X)), len(self.conns)) if len(s)]
+        for c, rows in zip(self.conns, shares):
+            c.send((X[rows], grad))
+        got = [c.recv() for c, _ in zip(self.conns, shares)]
+        for r in got:
+            if isinstance(r, Exception):
+                raise r
+        return [rec for part in got for rec in part]
+
+    def close(self):
+        _stop(self.conns, self.procs)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
