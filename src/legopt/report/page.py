@@ -80,14 +80,15 @@ def _starts(run, runs) -> str:
                     f'<td class="state-{s.state}">{_e(s.result["status"] if s.result else s.state)}</td>'
                     f'<td class="n">{len(s.iterations) - 1 if s.iterations else 0}</td><td class="n">{_num(L0)}</td>'
                     f'<td class="n">{_num(s.best_L)}</td><td class="n">'
-                    + ("" if s.best_L is None or not best else f"{(s.best_L - best) / abs(best):+.1%}") + "</td></tr>")
+                    + ("" if s.best_L is None or not best else "best" if s.name == ms.best else
+                       f"{(s.best_L - best) / abs(best):+.1%}") + "</td></tr>")
     vals = ms.values
-    spread = (f"best {_num(min(vals))}, median {_num(float(np.median(vals)))}, worst {_num(max(vals))}: the optima "
+    spread = (f"L: best {_num(min(vals))}, median {_num(float(np.median(vals)))}, worst {_num(max(vals))}: the optima "
               f"spread by {(max(vals) - min(vals)) / max(abs(min(vals)), 1e-12):.1%} of the best") if vals else ""
     drawn = ("Latin hypercube in the bounds" if ms.method == "lhs" else "perturbations of the initial design")
     same = [r["view"] for r in runs if r["view"].starts is not ms and _same_problem(r["view"], v)
             and r["view"].best_L is not None]
-    against = "".join(f"<li>{_e(o.name)}: {_num(o.best_L)} → the best start is {(best - o.best_L) / abs(o.best_L):+.1%}"
+    against = "".join(f"<li>{_e(o.name)}: L {_num(o.best_L)}; the best start's is {_rel(best, o.best_L)}"
                       f"{'' if o.state == 'finished' else ' (that run has not finished)'}</li>"
                       for o in same if best is not None)
     return (f'<p>Multi-start <code>{_e(ms.path.name)}</code>: {len(ms.runs)} starts ({drawn}, seed {ms.seed}); '
@@ -96,6 +97,12 @@ def _starts(run, runs) -> str:
             f'<th>vs the best</th></tr>{"".join(rows)}</table>'
             + (f"<p>Against the other runs of the same problem here ({v.config.spec.metric.upper()}, same robot, "
                f"tasks and free parameters):</p><ul>{against}</ul>" if against else ""))
+
+
+def _rel(a, b) -> str:
+    """a against b in words: "7.4 % lower"."""
+    r = (a - b) / abs(b)
+    return "the same" if abs(r) < 5e-4 else f"{abs(r):.1%} {'lower' if r < 0 else 'higher'}"
 
 
 def _same_problem(a, b) -> bool:
