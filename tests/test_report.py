@@ -110,6 +110,19 @@ def test_bad_report_inputs_are_one_line(run, tmp_path, capsys):
     assert "cannot" in capsys.readouterr().err
 
 
+def test_multi_start_folder_without_its_runs_is_one_line(tmp_path, capsys):
+    ms = tmp_path / "ms"
+    ms.mkdir()
+    (ms / "starts.json").write_text(json.dumps({"k": 1, "method": "lhs", "seed": 0, "starts": [{"name": "start-01"}]}))
+    assert main(["report", str(ms), "--out", str(tmp_path / "r")]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "no start's run folder" in err and "start-01/config.json" in err
+    (ms / "starts.json").write_text("{")
+    assert main(["report", str(ms), "--out", str(tmp_path / "r")]) == 2
+    assert "not a multi-start index" in capsys.readouterr().err
+    assert not (tmp_path / "r").exists()
+
+
 def test_stick_figures_are_mujocos_bodies_and_sites():
     """The animation's points (our kinematics) equal MuJoCo's xpos and site_xpos on the exported MJCF."""
     robot = get_robot("dog-v3")

@@ -113,7 +113,8 @@ def read_starts(path) -> StartsView:
         raise RunError(f"{index}: not a multi-start index ({e})") from None
     runs = tuple(read_run(Path(path) / n) for n in names if (Path(path) / n / "config.json").is_file())
     if not runs:
-        raise RunError(f"{path}: a multi-start folder whose starts have not begun (no start-NN/config.json)")
+        raise RunError(f"{path}: a multi-start folder with no start's run folder in it "
+                       f"({names[0] if names else 'start-01'}/config.json …): its starts have not begun, or were moved")
     scored = [v for v in runs if v.best_L is not None]
     best = min(scored, key=lambda v: v.best_L).name if scored else runs[0].name
     return StartsView(Path(path), str(data.get("method")), int(data.get("seed", 0)), runs, best)
