@@ -1,7 +1,8 @@
 """Work on two worker processes (optimize/split.py). One evaluation's tasks: the shares add up to
 the one-process L, aux and gradient; a design refused at its stance is refused before any worker
 runs; an optimization with --task-workers 2 runs through. A batch of designs (DesignPool): the
-same records as Objective.many in one process, in order, refused stances included."""
+same records as Objective.many in one process, in order, refused stances included; a worker that
+dies is a one-line error."""
 
 from __future__ import annotations
 
@@ -15,6 +16,7 @@ from legopt.designs import get_robot
 from legopt.errors import InfeasibleDesignError
 from legopt.optimize.objective import ObjectiveSpec, make_objective
 from legopt.optimize.split import DesignPool, SplitObjective, groups
+from legopt.optimize.store import RunError
 
 
 def test_groups():
@@ -62,6 +64,10 @@ def test_design_pool_equals_one_process():
     with DesignPool(obj, 2) as pool:
         two = pool.many(X, grad=True)
         assert len(pool.many(X[:1])) == 1  # fewer rows than workers
+        pool.procs[1].kill()  # a worker that dies (out of memory, say) is an error, not a hang
+        pool.procs[1].join()
+        with pytest.raises(RunError, match="worker process ended"):
+            pool.many(X)
     assert len(two) == len(X) and "stance depth" in two[2]["error"] and "error" in one[2]
     for a, b in zip(one, two):
         if "error" in a:

@@ -20,6 +20,7 @@ import multiprocessing as mp
 import numpy as np
 
 from .. import metrics as mt
+from .store import RunError
 
 _MAX_KEYS = ("cond_max", "qp_primal_max", "qp_dual_max", "loop_residual_max", "joint_range_violation_max",
              "stance_height_error_max")
@@ -63,6 +64,22 @@ def _worker(conn, robot_key, spec, tasks, parts):
             conn.send(e)
 
 
+def _ask(conns, procs, messages) -> list:
+    """Send each worker its message and return the answers, in order; an exception a worker sent back
+    is raised here, and a worker that died (killed, out of memory) ends the pool with a one-line error."""
+    try:
+        for c, m in zip(conns, messages):
+            c.send(m)
+        got = [c.recv() for c in conns[:len(messages)]]
+    except (EOFError, OSError):  # BrokenPipeError is an OSError
+        _stop(conns, procs)
+        raise RunError("a worker process ended without answering (killed, or out of memory?)") from None
+    for r in got:
+        if isinstance(r, Exception):
+            raise r
+    return got
+
+
 def _stop(conns, procs):
     """Ask the workers to end, and end those that do not."""
     for c in conns:
@@ -94,16 +111,12 @@ class TaskSplit:
             a, b = ctx.Pipe()
             proc = ctx.Process(target=_worker, args=(b, robot_key(robot), spec, g, parts), daemon=True)
             proc.start()
+            b.close()  # the child's end: with it closed here, a worker that dies is an EOFError, not a hang
             self.conns.append(a)
             self.procs.append(proc)
 
     def __call__(self, p, guess):
-        for c in self.conns:
-            c.send((np.asarray(p), np.asarray(guess)))
-        got = [c.recv() for c in self.conns]
-        for r in got:
-            if isinstance(r, Exception):
-                raise r
+        got = _ask(self.conns, self.procs, [(np.asarray(p), np.asarray(guess))] * len(self.conns))
         value = sum(r[0] for r in got)
         grad = sum(r[2] for r in got)
         aux = {k: max(r[1][k] for r in got) for k in _MAX_KEYS}
@@ -144,12 +157,17 @@ def _many_worker(conn, robot_key, spec, base, fixed):
     from ..designs import from_key
     from .objective import make_objective
 
-    obj = make_objective(from_key(robot_key), spec, base, fixed)
+    try:
+        obj = make_objective(from_key(robot_key), spec, base, fixed)
+    except Exception as e:  # noqa: BLE001  (the answer to every request: the caller raises it)
+        obj = e
     while True:
         msg = conn.recv()
         if msg is None:
             return
         try:
+            if isinstance(obj, Exception):
+                raise obj
             conn.send(obj.many(*msg))
         except Exception as e:  # noqa: BLE001  (sent back: the caller raises it)
             conn.send(e)
@@ -158,8 +176,9 @@ def _many_worker(conn, robot_key, spec, base, fixed):
 class DesignPool:
     """`Objective.many` on `n` worker processes, spawned once (each compiles or loads its own batched
     rollout): the rows of X are cut into n near-equal contiguous shares, one a worker, and the
-    answers come back in order. Two workers give 1.8–1.9× the designs per second of one process on
-    a 2-core machine (benchmarks/batch.py): one design's rollout leaves the second core mostly idle."""
+    answers come back in order. Two workers give 1.7–2.1× the designs per second of `Objective.many`
+    in one process on a 2-core machine (benchmarks/batch.py): one design's rollout leaves much of
+    the second core idle."""
 
     def __init__(self, obj, n: int = 2):
         from ..designs import robot_key
@@ -172,18 +191,14 @@ class DesignPool:
             proc = ctx.Process(target=_many_worker, daemon=True,
                                args=(b, robot_key(obj.robot), obj.spec, np.asarray(obj.base), obj.fixed))
             proc.start()
+            b.close()
             self.conns.append(a)
             self.procs.append(proc)
 
     def many(self, X, grad: bool = False) -> list[dict]:
         X = np.atleast_2d(np.asarray(X, dtype=float))
         shares = [s for s in np.array_split(np.arange(len(X)), len(self.conns)) if len(s)]
-        for c, rows in zip(self.conns, shares):
-            c.send((X[rows], grad))
-        got = [c.recv() for c, _ in zip(self.conns, shares)]
-        for r in got:
-            if isinstance(r, Exception):
-                raise r
+        got = _ask(self.conns, self.procs, [(X[rows], grad) for rows in shares])
         return [rec for part in got for rec in part]
 
     def close(self):
