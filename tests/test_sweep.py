@@ -5,6 +5,7 @@ refused with one line, and the other jobs' results stay."""
 from __future__ import annotations
 
 import json
+import shutil
 from dataclasses import replace
 from pathlib import Path
 
@@ -119,8 +120,9 @@ def test_multi_start(tmp_path, capsys):
         cfg = json.loads((tmp_path / "ms" / s["name"] / "config.json").read_text())
         assert cfg["init"]["params"]["p1"] == s["initial"]["p1"]
     assert main(args) == 2 and "pass --resume" in capsys.readouterr().err
-    assert main(args + ["--resume", "--json"]) == 0
+    assert main(args + ["--resume", "--start-method", "perturb", "--seed", "5", "--json"]) == 0
     again = json.loads(capsys.readouterr().out)
+    assert (again["method"], again["seed"]) == ("lhs", 0)  # how the starts were drawn, not the resume's flags
     assert [s["initial"] for s in again["starts"]] == [s["initial"] for s in d["starts"]]
     assert [s["L"] for s in again["starts"]] == [s["L"] for s in d["starts"]]
     assert main(args[:-4] + ["--starts", "3", "--out", str(tmp_path / "ms"), "--resume"]) == 2
@@ -135,3 +137,15 @@ def test_multi_start(tmp_path, capsys):
     assert run["spread"] == d["spread"]
     page = (tmp_path / "rep" / "index.html").read_text()
     assert "Multi-start" in page and all(s["name"] in page for s in d["starts"])
+
+    # a start that failed before its first evaluation has no folder: the report says so, and counts it
+    shutil.copytree(tmp_path / "ms", tmp_path / "ms2")
+    worse = max(d["starts"], key=lambda s: s["L"])["name"]
+    shutil.rmtree(tmp_path / "ms2" / worse)
+    index = json.loads((tmp_path / "ms2" / "starts.json").read_text())
+    next(s for s in index["starts"] if s["name"] == worse).update(status="failed", error="the QP failed")
+    (tmp_path / "ms2" / "starts.json").write_text(json.dumps(index))
+    assert main(["report", str(tmp_path / "ms2"), "--no-mujoco", "--out", str(tmp_path / "rep2"), "--json"]) == 0
+    capsys.readouterr()
+    page = (tmp_path / "rep2" / "index.html").read_text()
+    assert "2 starts" in page and "failed: the QP failed" in page and "1 of 2 starts have a value" in page

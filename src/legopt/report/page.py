@@ -71,32 +71,38 @@ def _starts(run, runs) -> str:
     v, ms = run["view"], run["view"].starts
     if ms is None:
         return ""
-    best = v.best_L
+    best = v.best_L if ms.best is not None else None
     rows = []
     for s in ms.runs:
         L0 = s.iterations[0]["L"] if s.iterations else None
         own = ' class="own"' if s.name == ms.best else ""
+        vs = "" if s.best_L is None or best is None else "best" if s.name == ms.best else _rel(s.best_L, best)
         rows.append(f'<tr{own}><td>{_e(s.name)}</td>'
                     f'<td class="state-{s.state}">{_e(s.result["status"] if s.result else s.state)}</td>'
                     f'<td class="n">{len(s.iterations) - 1 if s.iterations else 0}</td><td class="n">{_num(L0)}</td>'
-                    f'<td class="n">{_num(s.best_L)}</td><td class="n">'
-                    + ("" if s.best_L is None or not best else "best" if s.name == ms.best else
-                       f"{(s.best_L - best) / abs(best):+.1%}") + "</td></tr>")
+                    f'<td class="n">{_num(s.best_L)}{"" if s.result or s.best_L is None else " (so far)"}</td>'
+                    f'<td class="n">{vs}</td></tr>')
+    rows += [f'<tr><td>{_e(name)}</td><td class="state-stopped" colspan="5">{_e(why)}</td></tr>' for name, why in ms.absent]
     vals = ms.values
-    spread = (f"L: best {_num(min(vals))}, median {_num(float(np.median(vals)))}, worst {_num(max(vals))}: the optima "
-              f"spread by {(max(vals) - min(vals)) / max(abs(min(vals)), 1e-12):.1%} of the best") if vals else ""
-    drawn = ("Latin hypercube in the bounds" if ms.method == "lhs" else "perturbations of the initial design")
+    spread = (f"L: best {_num(min(vals))}, median {_num(float(np.median(vals)))}, worst {_num(max(vals))}; the "
+              f"optima spread by {(max(vals) - min(vals)) / max(abs(min(vals)), 1e-12):.1%} of the best"
+              + ("" if len(vals) == ms.k else f" ({len(vals)} of {ms.k} starts have a value)") + ".") if vals else ""
+    drawn = {"lhs": "a Latin hypercube in the bounds", "perturb": "perturbations of the initial design"}.get(
+        ms.method, "drawn in a way starts.json does not say")
+    shown = (f"this page shows the best, <b>{_e(ms.best)}</b>." if ms.best else
+             f"no start has an iterate yet; this page shows <b>{_e(ms.runs[0].name)}</b>.")
     same = [r["view"] for r in runs if r["view"].starts is not ms and _same_problem(r["view"], v)
             and r["view"].best_L is not None]
     against = "".join(f"<li>{_e(o.name)}: L {_num(o.best_L)}; the best start's is {_rel(best, o.best_L)}"
                       f"{'' if o.state == 'finished' else ' (that run has not finished)'}</li>"
                       for o in same if best is not None)
-    return (f'<p>Multi-start <code>{_e(ms.path.name)}</code>: {len(ms.runs)} starts ({drawn}, seed {ms.seed}); '
-            f'this page shows the best, <b>{_e(ms.best)}</b>. {spread}.</p>'
+    seed = "" if ms.seed is None else f", seed {ms.seed}"
+    return (f'<p>Multi-start <code>{_e(ms.path.name)}</code>: {ms.k} starts ({drawn}{seed}); {shown} {spread}</p>'
             '<table><tr><th>start</th><th>status</th><th>iterations</th><th>L initial</th><th>L optimized</th>'
-            f'<th>vs the best</th></tr>{"".join(rows)}</table>'
-            + (f"<p>Against the other runs of the same problem here ({v.config.spec.metric.upper()}, same robot, "
-               f"tasks and free parameters):</p><ul>{against}</ul>" if against else ""))
+            f'<th>against the best</th></tr>{"".join(rows)}</table>'
+            + (f"<p>Against the other runs of the same problem here (the same robot and parameters, metric "
+               f"{v.config.spec.metric.upper()}, tasks and weights, horizon, barrier and fixed set):</p><ul>{against}</ul>"
+               if against else ""))
 
 
 def _rel(a, b) -> str:
@@ -106,9 +112,10 @@ def _rel(a, b) -> str:
 
 
 def _same_problem(a, b) -> bool:
+    """Two runs whose L values compare: one robot with the same parameters (control ones too), one spec."""
     ca, cb = a.config, b.config
-    return (ca.robot.name == cb.robot.name and ca.spec.metric == cb.spec.metric and set(ca.fixed) == set(cb.fixed)
-            and tk.names(ca.spec.tasks) == tk.names(cb.spec.tasks) and ca.spec.steps == cb.spec.steps)
+    return (ca.robot.name == cb.robot.name and ca.robot.names == cb.robot.names and ca.spec == cb.spec
+            and set(ca.fixed) == set(cb.fixed))
 
 
 def _configuration(run) -> str:

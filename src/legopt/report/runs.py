@@ -93,10 +93,15 @@ class StartsView:
     """A multi-start folder: how its starts were drawn, and each start's run as it stands now."""
 
     path: Path
-    method: str  # "lhs" or "perturb"
-    seed: int
-    runs: tuple[RunView, ...]  # start-01 …, in order
-    best: str  # the start with the lowest L so far (the first start while none has an iterate)
+    method: str | None  # "lhs" or "perturb" (None: starts.json does not say)
+    seed: int | None
+    runs: tuple[RunView, ...]  # the starts that have a run folder, in order
+    absent: tuple[tuple[str, str], ...]  # (name, why) of the starts without one: failed before a first evaluation, …
+    best: str | None  # the start with the lowest L so far (None while no start has an iterate)
+
+    @property
+    def k(self) -> int:
+        return len(self.runs) + len(self.absent)
 
     @property
     def values(self) -> list[float]:
@@ -108,16 +113,24 @@ def read_starts(path) -> StartsView:
     index = Path(path) / "starts.json"
     try:
         data = json.loads(index.read_text(encoding="utf-8"))
-        names = [s["name"] for s in data["starts"]]
+        saved = {s["name"]: s for s in data["starts"]}
+        seed = None if data.get("seed") is None else int(data["seed"])
     except (OSError, ValueError, KeyError, TypeError) as e:
         raise RunError(f"{index}: not a multi-start index ({e})") from None
-    runs = tuple(read_run(Path(path) / n) for n in names if (Path(path) / n / "config.json").is_file())
+    runs, absent = [], []
+    for name, s in saved.items():
+        if (Path(path) / name / "config.json").is_file():
+            runs.append(read_run(Path(path) / name))
+        else:
+            absent.append((name, f"failed: {s['error']}" if s.get("error") else "not begun (no run folder)"))
     if not runs:
         raise RunError(f"{path}: a multi-start folder with no start's run folder in it "
-                       f"({names[0] if names else 'start-01'}/config.json …): its starts have not begun, or were moved")
+                       f"({next(iter(saved), 'start-01')}/config.json …): "
+                       + ("; ".join(f"{n} {why}" for n, why in absent) or "starts.json lists no start"))
     scored = [v for v in runs if v.best_L is not None]
-    best = min(scored, key=lambda v: v.best_L).name if scored else runs[0].name
-    return StartsView(Path(path), str(data.get("method")), int(data.get("seed", 0)), runs, best)
+    best = min(scored, key=lambda v: v.best_L).name if scored else None
+    method = data.get("method") if data.get("method") in ("lhs", "perturb") else None
+    return StartsView(Path(path), method, seed, tuple(runs), tuple(absent), best)
 
 
 def read_runs(paths) -> list[RunView]:
@@ -125,8 +138,13 @@ def read_runs(paths) -> list[RunView]:
     for p in paths:
         if (Path(p) / "starts.json").is_file() and not (Path(p) / "config.json").exists():
             ms = read_starts(p)
-            best = next(v for v in ms.runs if v.name == ms.best)
-            views.append(replace(best, name=f"{Path(p).resolve().name}/{best.name}", starts=ms))
+            best = next((v for v in ms.runs if v.name == ms.best), ms.runs[0])
+            # a stopped start is continued with the whole multi-start, so that starts.json is rewritten too
+            missing = tuple(m.replace("`legopt optimize --resume` continues it",
+                                      f"the multi-start's `legopt optimize … --starts {ms.k} --out {p}` with `--resume` "
+                                      "continues it")
+                            for m in best.missing)
+            views.append(replace(best, name=f"{Path(p).resolve().name}/{best.name}", starts=ms, missing=missing))
         else:
             views.append(read_run(p))
     names = [v.name for v in views]
