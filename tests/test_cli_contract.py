@@ -104,6 +104,7 @@ def test_bad_design_files(bad, capsys):
     refused(["optimize", "--init", str(bad / "abc.json"), "--out", str(bad / "run")], bad, capsys, "is not a number")
     refused(["info", "--design", str(bad / "missing.json")], bad, capsys,
             [str(bad / "missing.json"), "no such design file, and not a preset of dog-v3", "V3-PZR"])
+    refused(["info", "--design", str(bad)], bad, capsys, [str(bad), "is a folder, not a design file"])
 
 
 def test_design_may_name_a_preset(capsys):

@@ -32,7 +32,9 @@ def _design(args, tasks=None):
 
     robot = get_robot(args.robot)
     control = list(getattr(args, "control", None) or ())
-    preset = bool(args.design) and not Path(args.design).exists()
+    preset = bool(args.design) and not Path(args.design).is_file()  # as --init: a file wins over a preset
+    if preset and args.design not in robot.presets and Path(args.design).exists():
+        raise DesignError(f"--design {args.design} is a folder, not a design file (a run's design is its design.json)")
     if preset and args.design not in robot.presets:
         raise DesignError(f"--design {args.design}: no such design file, and not a preset of {robot.name} "
                           f"(presets: {', '.join(robot.presets) or 'none'})")
@@ -319,6 +321,7 @@ def _multi_start(args, outputs: Outputs, extra: dict) -> dict:
             raise RunError(f"--starts {args.starts}, but {folder} holds {saved['k']} starts: drop it, or use another --out")
         starts = [np.array([s["initial"][n] for n in cfg.robot.names]) for s in saved["starts"]]
         refused = saved["refused"]
+        drawn = {k: saved[k] for k in ("method", "seed", "spread_parameter")}  # how they were drawn, not this call's flags
     else:
         if args.resume:
             raise RunError(f"{folder} holds no multi-start ({STARTS}) to resume")
@@ -331,6 +334,7 @@ def _multi_start(args, outputs: Outputs, extra: dict) -> dict:
             starts, refused = draw_starts(obj, args.starts, args.start_method, args.seed, args.start_spread,
                                           (cfg.options.max_loop_gap, cfg.options.max_stance_error))
         folder.mkdir(exist_ok=True)
+        drawn = {"method": args.start_method, "seed": args.seed, "spread_parameter": args.start_spread}
     names = [f"start-{i + 1:02d}" for i in range(len(starts))]
     jobs = []
     for name, p in zip(names, starts):
@@ -338,9 +342,8 @@ def _multi_start(args, outputs: Outputs, extra: dict) -> dict:
         params = {n: float(v) for n, v in zip(cfg.robot.names, p)}
         write_text(design, json.dumps({"robot": cfg.robot.name, "params": params}, indent=2) + "\n")
         jobs.append(Job(name, {**entries, "init": str(design)}, str(folder / name)))
-    summary = {"k": len(starts), "method": args.start_method, "seed": args.seed, "spread_parameter": args.start_spread,
-               "refused": refused, "starts": [{"name": n, "initial": dict(zip(cfg.robot.names, map(float, p)))}
-                                              for n, p in zip(names, starts)]}
+    summary = {"k": len(starts), **drawn, "refused": refused,
+               "starts": [{"name": n, "initial": dict(zip(cfg.robot.names, map(float, p)))} for n, p in zip(names, starts)]}
     write_text(index, json.dumps(strict(summary), indent=2) + "\n")
     args.progress(f"{len(jobs)} starts ({refused['stance']} stances and {refused['rollout']} rollouts refused and "
                   f"redrawn) → {folder}")
