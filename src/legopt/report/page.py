@@ -9,10 +9,9 @@ import html
 import json
 from datetime import datetime, timezone
 
-import numpy as np
-
 from .. import __version__
 from ..optimize.objective import task_weights
+from ..optimize.starts import spread_of
 from ..sim import tasks as tk
 
 SECTIONS = ("status", "configuration", "comparison", "convergence", "legs", "stride", "tracking", "animation")
@@ -83,10 +82,10 @@ def _starts(run, runs) -> str:
                     f'<td class="n">{_num(s.best_L)}{"" if s.result or s.best_L is None else " (so far)"}</td>'
                     f'<td class="n">{vs}</td></tr>')
     rows += [f'<tr><td>{_e(name)}</td><td class="state-stopped" colspan="5">{_e(why)}</td></tr>' for name, why in ms.absent]
-    vals = ms.values
-    spread = (f"L: best {_num(min(vals))}, median {_num(float(np.median(vals)))}, worst {_num(max(vals))}; the "
-              f"optima spread by {(max(vals) - min(vals)) / max(abs(min(vals)), 1e-12):.1%} of the best"
-              + ("" if len(vals) == ms.k else f" ({len(vals)} of {ms.k} starts have a value)") + ".") if vals else ""
+    sp, n = spread_of(ms.values), len(ms.values)
+    spread = (f"L: best {_num(sp['best'])}, median {_num(sp['median'])}, worst {_num(sp['worst'])}; the optima "
+              f"spread by {sp['relative_range']:.1%} of the best"
+              + ("" if n == ms.k else f" ({n} of {ms.k} starts have a value)") + ".") if sp else ""
     drawn = {"lhs": "a Latin hypercube in the bounds", "perturb": "perturbations of the initial design"}.get(
         ms.method, "drawn in a way starts.json does not say")
     shown = (f"this page shows the best, <b>{_e(ms.best)}</b>." if ms.best else
