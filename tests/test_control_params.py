@@ -32,7 +32,8 @@ def test_control_parameters_extend_the_robot():
     g = jnp.asarray(base.initial_guess(base.defaults()))
     a = design_losses(base, SPEC, jnp.asarray(base.defaults()), g)[0]
     b = design_losses(robot, SPEC, jnp.asarray(p), g)[0]
-    np.testing.assert_array_equal(a, b)
+    # equal in exact arithmetic; constants and traced parameters compile to different programs
+    np.testing.assert_allclose(a, b, rtol=1e-12, atol=0)
 
 
 @pytest.mark.parametrize("names, culprit", [

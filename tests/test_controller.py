@@ -81,8 +81,8 @@ def test_controller_qp_matches_independent_solver(name, preset):
     p = robot.vector(robot.presets[preset]) if preset else robot.defaults()
     for qp in controller_qps(robot, p):
         Q, c, A, b, G, l = (np.asarray(a) for a in qp)
-        ref = qpsolvers.solve_qp(Q, c, G, l, A, b, solver="clarabel", tol_gap_abs=1e-12, tol_gap_rel=1e-12,
-                                 tol_feas=1e-12)
+        ref = qpsolvers.solve_qp(Q, c, G, l, A, b, solver="clarabel", tol_gap_abs=1e-10, tol_gap_rel=1e-10,
+                                 tol_feas=1e-10)  # reachable on any rounding path; compared at 1e-6
         assert ref is not None
         sol = solve_qp(*qp, iterations=40, kappa=1e-11)
         scale = max(1.0, np.abs(ref).max())

@@ -103,21 +103,39 @@ def test_converges_and_rejects_infeasible_trial_points(tmp_path):
                 json.loads(line, parse_constant=lambda c: pytest.fail(f"{f.name} holds {c}"))
 
 
+def _first_backtracks(evals, iterates):
+    """(iterate, refused trial point, next trial point) in p1 for each line search that backtracked
+    after its first trial point was refused (the next point lies between the two)."""
+    at = {json.dumps(i["params"]) for i in iterates}
+    p = lambda e: e["params"]["p1"]  # noqa: E731
+    return [(p(a), p(b), p(c)) for a, b, c in zip(evals, evals[1:], evals[2:])
+            if a["status"] == "ok" and json.dumps(a["params"]) in at and b["status"] == "rejected"
+            and min(p(a), p(b)) < p(c) < max(p(a), p(b))]
+
+
 def test_refused_trial_points_backtrack_by_refused_step(tmp_path):
-    """After a refused trial point the line search goes θ = refused_step of the way there (not
-    ~3e-4 of it, as with the old value f(z0) + 1), so a run whose optimum sits on a failure boundary
-    converges to the boundary; with the old policy (refused_step None, the folders written before)
-    it stops abnormally."""
+    """After a refused trial point the line search goes θ = refused_step of the way there: the refused
+    point is answered with the quadratic along the step that has the iterate's value and slope and
+    its minimum at θ (journal.py), so the Moré–Thuente interpolation lands on θ exactly, on any
+    rounding path. On a bowl whose optimum lies past a failure boundary the run converges to the
+    boundary. (Whether the old policy, refused_step None, happens to stop abnormally on this bowl
+    is one CPU's rounding path — it converges on some — so only the step it takes is compared.)"""
     res = run.start(tmp_path / "new", config(), progress=quiet, objective=Bowl(optimum=0.10))
-    evals = RunStore.open(tmp_path / "new").evaluations()
-    p = [e["params"]["p1"] for e in evals]
+    store = RunStore.open(tmp_path / "new")
+    evals = store.evaluations()
     assert evals[1]["status"] == "rejected"  # the first step runs to the bound p1 = 0.05
-    assert p[2] - p[0] == pytest.approx(0.2 * (p[1] - p[0]), rel=1e-9)
-    assert res["success"] and res["iterations"] <= 40
-    assert res["final"]["params"]["p1"] == pytest.approx(0.12, abs=1e-5)
-    old = run.start(tmp_path / "old", config(options=Options(refused_step=None)), progress=quiet,
-                    objective=Bowl(optimum=0.10))
-    assert not old["success"]
+    backtracks = _first_backtracks(evals, store.iterations())
+    assert len(backtracks) >= 2
+    for p0, refused, nxt in backtracks:  # every one of them, not only the first
+        assert nxt - p0 == pytest.approx(0.2 * (refused - p0), rel=1e-9)
+    # (not res["success"]: with the optimum past a boundary the gradient never vanishes, and which
+    # stopping test fires first is a rounding path; where it stops is what the policy guarantees)
+    assert res["iterations"] < 40 and res["final"]["params"]["p1"] == pytest.approx(0.12, abs=1e-5)
+    run.start(tmp_path / "old", config(options=Options(refused_step=None)), progress=quiet,
+              objective=Bowl(optimum=0.10))
+    old = RunStore.open(tmp_path / "old")
+    p0, refused, nxt = _first_backtracks(old.evaluations(), old.iterations())[0]
+    assert abs((nxt - p0) / (refused - p0) - 0.2) > 1e-2  # f(z0) + 1 with a zero gradient: not θ
     with pytest.raises(ConfigError, match="refused_step"):
         Options(refused_step=0.5)
 
@@ -267,7 +285,7 @@ def test_rollouts_the_controller_did_not_carry_out_are_refused(tmp_path):
     res = run.start(tmp_path / "run", config(), progress=quiet, objective=Opens(optimum=0.10))
     evals = RunStore.open(tmp_path / "run").evaluations()
     opened = [e for e in evals if e["status"] == "rejected" and "closed chain opened by 20 mm" in e.get("reason", "")]
-    assert opened and res["success"] and res["final"]["params"]["p1"] == pytest.approx(0.15, abs=1e-4)
+    assert opened and res["final"]["params"]["p1"] == pytest.approx(0.15, abs=1e-4)  # the boundary
     # folders written before the option existed do not check it (they reproduce as they ran)
     old = run.start(tmp_path / "old", config(options=Options(max_loop_gap=None)), progress=quiet,
                     objective=Opens(optimum=0.10))

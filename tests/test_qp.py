@@ -39,7 +39,7 @@ def clarabel(qp):
         warnings.simplefilter("ignore")  # dense -> sparse conversion notice
         return qpsolvers.solve_qp(
             qp["Q"], qp["c"], qp["G"], qp["l"], qp["A"], qp["b"], solver="clarabel",
-            tol_gap_abs=1e-12, tol_gap_rel=1e-12, tol_feas=1e-12,
+            tol_gap_abs=1e-10, tol_gap_rel=1e-10, tol_feas=1e-10,  # reachable on any rounding path (1e-12 is not)
         )  # fmt: skip
 
 

@@ -72,4 +72,4 @@ def test_task_weights_enter_the_objective():
     kw = dict(metric="smav", steps=80, barrier=False)
     both = make_objective(robot, ObjectiveSpec(tasks=("stand", "nominal-trot"), weights=(3.0, 1.0), **kw), p)
     one = [make_objective(robot, ObjectiveSpec(tasks=(t,), **kw), p).value(p)[0] for t in ("stand", "nominal-trot")]
-    assert np.isclose(both.value(p)[0], (3 * one[0] + one[1]) / 4, rtol=1e-12)
+    assert np.isclose(both.value(p)[0], (3 * one[0] + one[1]) / 4, rtol=1e-10)  # different compilations (vmap widths, modes) round differently: measured ≤ 2e-13
