@@ -12,15 +12,25 @@ CHROMIUM := /usr/bin/chromium
 SUDO    := $(shell [ "$$(id -u)" -ne 0 ] && command -v sudo)
 DEMO    := out/demo/femur-smav
 
-.PHONY: demo test test-slow setup clean
+.PHONY: demo test test-slow setup lock clean
 
-$(STAMP): pyproject.toml
+# Installs are pinned: requirements.lock holds the exact versions (and hashes) CI tested, for every
+# platform; `make lock` refreshes it from pyproject.toml's ranges (which stay for library users).
+UV      := uv==0.13.15
+
+$(STAMP): pyproject.toml requirements.lock
 	$(PY) -m venv $(VENV)
-	$(BIN)/pip install -q --upgrade pip
-	$(BIN)/pip install -q -e '.[test]'
+	$(BIN)/pip install -q $(UV)
+	$(BIN)/uv pip install -q --python $(BIN)/python --require-hashes -r requirements.lock
+	$(BIN)/uv pip install -q --python $(BIN)/python --no-deps --no-build-isolation -e .
 	touch $(STAMP)
 
 setup: $(STAMP)
+
+# The newest versions pyproject.toml admits (with the build backend), resolved for every platform.
+lock: $(STAMP)
+	printf 'setuptools>=68\nwheel\n' | $(BIN)/uv pip compile -q pyproject.toml - --extra test --universal \
+		--python-version 3.11 --upgrade --generate-hashes --custom-compile-command "make lock" -o requirements.lock
 
 $(CHROMIUM):
 	$(SUDO) apt-get update -qq
