@@ -44,12 +44,18 @@ demo: $(STAMP)
 	$(BIN)/legopt report $(DEMO) --out out/demo/report --progress always
 	@echo "open $(abspath out/demo/report/index.html) in a browser"
 
+# Test processes (pytest-xdist): one per core, at most 4 (each holds ~2 GB of compiled rollouts). A test
+# file runs in one process, so a module's fixtures are made once; the compile cache is shared; the
+# files go out longest first (tests/conftest.py), not by their number of tests.
+WORKERS ?= $(shell n=$$(nproc 2>/dev/null || echo 1); [ $$n -gt 4 ] && n=4; echo $$n)
+PYTEST  := $(BIN)/python -m pytest -q -n $(WORKERS) --dist loadfile --no-loadscope-reorder
+
 test: $(STAMP) $(CHROMIUM)
-	$(BIN)/python -m pytest -q -m "not slow"
+	$(PYTEST) -m "not slow"
 
 # Full 508-step horizons of every Table II design (minutes); CI runs their reduced form.
 test-slow: $(STAMP) $(CHROMIUM)
-	$(BIN)/python -m pytest -q -m slow
+	$(PYTEST) -m slow
 
 clean:
 	rm -rf $(VENV) .cache out
