@@ -197,8 +197,8 @@ def test_strict_json_fd_at_a_bound_and_short_horizon_warning(tmp_path):
                for n in d["gradient"]) and d["fd"]["disagree"] == []
     assert len(d["warnings"]) == 1 and "nominal-trot would only stand" in d["warnings"][0]
     assert r.stderr.strip().startswith("legopt gradient: warning: 8 steps end before the first foot lifts")
-    r = subprocess.run([sys.executable, "-m", "legopt.cli", "evaluate", "--robot", "dog-v2", "--steps", "8",
-                        "--tasks", "stand", "--json"], capture_output=True, text=True)
+    r = subprocess.run([sys.executable, "-m", "legopt.cli", "evaluate", "--robot", "dog-v2", "--steps", "120",
+                        "--tasks", "stand", "--json"], capture_output=True, text=True)  # (test_validate's horizon)
     assert r.returncode == 0, r.stderr
     m = json.loads(r.stdout, parse_constant=lambda c: pytest.fail(f"non-strict JSON: {c}"))["tasks"]["stand"]["metrics"]
     assert m["cost_of_transport"] is None and "no transport" in m["cost_of_transport_reason"]

@@ -4,7 +4,6 @@ differences on a reduced horizon, in all three modes; and the CLI and run folder
 
 import json
 
-import jax.numpy as jnp
 import numpy as np
 import pytest
 
@@ -13,7 +12,7 @@ from legopt.cli import main
 from legopt.control import planner as pl
 from legopt.designs import get_robot
 from legopt.errors import ConfigError
-from legopt.optimize.objective import ObjectiveSpec, design_losses, make_objective
+from legopt.optimize.objective import ObjectiveSpec, make_objective
 from legopt.sim import control as ctl
 
 CONTROL = ("stride_period", "duty_factor", "swing_height", "raibert_gain", "w_swing")
@@ -28,12 +27,14 @@ def test_control_parameters_extend_the_robot():
     p = robot.defaults()
     np.testing.assert_array_equal(p[-5:], [SPEC.gait.stride_period, SPEC.gait.duty_factor, SPEC.gait.swing_height,
                                            SPEC.gait.raibert_gain, 1.0])
-    # at their defaults the control parameters change nothing
-    g = jnp.asarray(base.initial_guess(base.defaults()))
-    a = design_losses(base, SPEC, jnp.asarray(base.defaults()), g)[0]
-    b = design_losses(robot, SPEC, jnp.asarray(p), g)[0]
+    # at their defaults the control parameters change nothing: value, every metric, and the gradient
+    # with respect to the mechanics (the compiled objectives are the gradient test's)
+    La, aux_a, ga = make_objective(base, SPEC, base.defaults()).value_and_grad(base.defaults())
+    Lb, aux_b, gb = make_objective(robot, SPEC, p, fixed=CONTROL).value_and_grad(p[:-5])
     # equal in exact arithmetic; constants and traced parameters compile to different programs
-    np.testing.assert_allclose(a, b, rtol=1e-12, atol=0)
+    np.testing.assert_allclose([Lb, *(aux_b[k] for k in ("smav", "pq", "pzr"))],
+                               [La, *(aux_a[k] for k in ("smav", "pq", "pzr"))], rtol=1e-12, atol=0)
+    np.testing.assert_allclose(gb, ga, rtol=1e-10, atol=0)
 
 
 @pytest.mark.parametrize("names, culprit", [
@@ -54,11 +55,14 @@ def test_control_gradients_match_central_differences():
     obj = make_objective(robot, SPEC, p, fixed=robot.mechanical.names)
     assert obj.free == CONTROL
     x = p[-5:]
-    for metric in ("smav", "pq", "pzr"):
+    # one set of central differences serves the three metrics: L is each one's value (−PQ for PQ;
+    # Dog V2 has no closed chains, so no barrier)
+    sense = {"smav": 1.0, "pq": -1.0, "pzr": 1.0}
+    aux_fd = central_difference(lambda z: np.array([s * obj.value(z)[1][m] for m, s in sense.items()]), x, 1e-6)
+    for fd, metric in zip(aux_fd, sense):
         o = make_objective(robot, ObjectiveSpec(**{**SPEC.__dict__, "metric": metric}), p, robot.mechanical.names)
         _, _, g_rev = o.value_and_grad(x, "reverse")
         _, _, g_fwd = o.value_and_grad(x, "forward")
-        fd = central_difference(lambda z: o.value(z)[0], x, 1e-6)
         np.testing.assert_allclose(g_fwd, g_rev, rtol=1e-9, atol=1e-12)
         np.testing.assert_allclose(g_rev, fd, rtol=2e-5, atol=1e-7 * np.abs(fd).max())
         assert np.all(np.abs(g_rev) > 0), metric  # every parameter moves the metric

@@ -125,10 +125,10 @@ def test_bad_task_files_are_refused(tmp_path, capsys, body, culprit):
 
 def test_task_file_cli(tmp_path, capsys):
     """simulate picks a task of a file; evaluate runs them all; unknown names are one line."""
-    assert main(["simulate", "--robot", "dog-v2", "--tasks", str(GAITS_FILE), "--task", "walk", "--steps", "80",
-                 "--json"]) == 0
+    assert main(["simulate", "--robot", "dog-v2", "--tasks", str(GAITS_FILE), "--task", "walk", "--steps", "120",
+                 "--json"]) == 0  # (120 steps: test_validate's Dog V2 rollout, compiled once)
     d = json.loads(capsys.readouterr().out)
-    assert d["task"] == "walk" and d["steps"] == 80 and d["tracking"]["finite"]
+    assert d["task"] == "walk" and d["steps"] == 120 and d["tracking"]["finite"]
     assert_one_line_error(main, ["simulate", "--robot", "dog-v2", "--tasks", str(GAITS_FILE), "--task", "gallop"],
                           capsys, "no task 'gallop'")
     assert_one_line_error(main, ["simulate", "--robot", "dog-v2", "--task", "gallop"], capsys, "unknown task 'gallop'")

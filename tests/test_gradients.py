@@ -48,7 +48,10 @@ def check_against_fd(J_ad, f, p, step=FD_STEP):
     return rel, well
 
 
-@pytest.mark.parametrize("name,preset", [("dog-v2-femur", None), ("dog-v3", "paper:V3-SMAV")])
+# The femur's Jacobian is the slow tier: in CI its forward mode meets FD in
+# test_initial_state_sensitivity_matters, and its three modes agree in test_objective_modes_and_fixed_parameters.
+@pytest.mark.parametrize("name,preset", [pytest.param("dog-v2-femur", None, marks=pytest.mark.slow),
+                                         ("dog-v3", "paper:V3-SMAV")])
 def test_forward_equals_reverse_equals_fd(name, preset):
     robot, p, f = setup(name, preset)
     fj = jax.jit(f)
@@ -59,6 +62,7 @@ def test_forward_equals_reverse_equals_fd(name, preset):
     check_against_fd(J_fwd, fj, p)
 
 
+@pytest.mark.slow  # (CI: Dog V3's gradient at paper:V3-SMAV, above)
 def test_plus_set_gradient_is_exact():
     """At a "+" design (T and H coaxial, a2 = 0) the 8 free components match FD too.
 
@@ -89,12 +93,12 @@ def test_initial_state_sensitivity_matters():
 
 def test_objective_modes_and_fixed_parameters():
     robot = get_robot("dog-v2-femur")
-    spec = ObjectiveSpec(metric="pzr", steps=30, tasks=("stand", "nominal-trot"))
+    spec = ObjectiveSpec(metric="pzr", steps=80, tasks=("stand", "nominal-trot"))  # test_batch's: compiled once
     obj = make_objective(robot, spec, robot.defaults())
     v_r, aux, g_r = obj.value_and_grad(robot.defaults(), "reverse")
     v_f, _, g_f = obj.value_and_grad(robot.defaults(), "forward")
     v_d, _, g_d = obj.value_and_grad(robot.defaults(), "fd")
-    assert v_r == pytest.approx(v_f, rel=1e-10) == pytest.approx(v_d, rel=1e-10)  # different compilations (vmap widths, modes) round differently: measured ≤ 2e-13
+    assert v_r == pytest.approx(v_f, rel=1e-10) == pytest.approx(v_d, rel=1e-10)  # other compilations (vmap widths, modes) round otherwise
     assert aux["pzr"] == pytest.approx(v_r)  # no loops → no barrier
     assert np.allclose(g_r, g_f, rtol=1e-8) and np.allclose(g_r, g_d, rtol=1e-4)
     with pytest.raises(ValueError, match="valid: forward, reverse, fd"):
@@ -138,6 +142,6 @@ def test_objective_fixed_subset_dog_v3():
     v_r, _, g_r = obj.value_and_grad(x, "reverse")
     v_f, _, g_f = obj.value_and_grad(x, "forward")
     v_d, _, g_d = obj.value_and_grad(x, "fd")
-    assert v_r == pytest.approx(v_f, rel=1e-10)  # different compilations (vmap widths, modes) round differently: measured ≤ 2e-13
+    assert v_r == pytest.approx(v_f, rel=1e-10)  # other compilations (vmap widths, modes) round otherwise
     assert np.allclose(g_r, g_f, rtol=1e-8, atol=1e-10 * np.abs(g_r).max())
     assert np.allclose(g_r, g_d, rtol=1e-4, atol=1e-4 * np.abs(g_r).max())

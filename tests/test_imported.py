@@ -32,7 +32,8 @@ from legopt.validate.loop import validate
 
 ROBOTS = Path(__file__).parent.parent / "robots"
 GO2, SOLO = str(ROBOTS / "go2.toml"), str(ROBOTS / "solo12.toml")
-SHORT = ObjectiveSpec(steps=100, tasks=("nominal-trot",), gait=pl.GaitConfig(settle_time=0.1, ramp_time=0.4))
+# (test_control_params' objective: Dog V2's compiled program serves both)
+SHORT = ObjectiveSpec(steps=100, tasks=("stand", "nominal-trot"), gait=pl.GaitConfig(settle_time=0.1, ramp_time=0.4))
 
 V2_FILE = """
 name = "dog-v2-imported"
@@ -180,7 +181,8 @@ def test_stands_and_trots_all_tasks(path):
             assert mj.tracking["stride_speed_error_max_m_s"] <= mj.tracking["stride_speed_tolerance_m_s"], task
 
 
-@pytest.mark.parametrize("path", [GO2, SOLO], ids=["go2", "solo12"])
+# (Solo-12's is the slow tier: the gradient of a robot file's lengths is one code path, checked on the Go2)
+@pytest.mark.parametrize("path", [GO2, pytest.param(SOLO, marks=pytest.mark.slow)], ids=["go2", "solo12"])
 def test_length_gradients_equal_central_differences(path):
     """The exact (adjoint) gradient of the four lengths against central FD, on a short horizon."""
     robot = get_robot(path)
@@ -188,7 +190,7 @@ def test_length_gradients_equal_central_differences(path):
     x = robot.defaults() + [0.004, -0.003, 0.002, 0.005]
     obj = make_objective(robot, spec, x)
     _, _, g = obj.value_and_grad(x)
-    fd = central_difference(lambda z: obj.value(z)[0], x, 1e-6)
+    fd = central_difference(lambda z: obj.value_and_grad(z)[0], x, 1e-6)  # (the compiled program above)
     assert np.abs(g - fd).max() <= 1e-5 * np.abs(fd).max(), (g, fd)
     assert np.abs(fd).min() > 1e-3 * np.abs(fd).max()  # every length matters
 

@@ -14,7 +14,6 @@ import numpy as np
 import pytest
 
 from legopt.cli import main
-from legopt.control import planner as pl
 from legopt.designs import get_robot
 from legopt.errors import ConfigError, InfeasibleDesignError
 from legopt.optimize import run
@@ -24,8 +23,7 @@ from legopt.optimize.store import EVALS, FROZEN, RunError, RunStore
 
 V2F = get_robot("dog-v2-femur")
 V3 = get_robot("dog-v3")
-SPEC = ObjectiveSpec(metric="smav", steps=100, tasks=("nominal-trot",),
-                     gait=pl.GaitConfig(settle_time=0.1, ramp_time=0.4))
+SPEC = ObjectiveSpec(metric="smav", steps=100, tasks=("nominal-trot",))  # the sweep tests' objective: compiled once
 
 
 def config(p0=None, options=Options(), spec=SPEC, robot=V2F, fixed=()):

@@ -12,6 +12,7 @@ from helpers import assert_one_line_error
 from legopt.cli import main
 from legopt.designs import get_robot
 from legopt.optimize.objective import ObjectiveSpec, make_objective
+from legopt.sim.evaluate import evaluate
 
 RUN = """
 robot = "dog-v2-femur"
@@ -69,7 +70,9 @@ def test_task_weights_enter_the_objective():
     """L with weights (w1, w2) is their mean of the per-task losses: checked against two one-task runs."""
     robot = get_robot("dog-v2-femur")
     p = robot.defaults()
-    kw = dict(metric="smav", steps=80, barrier=False)
-    both = make_objective(robot, ObjectiveSpec(tasks=("stand", "nominal-trot"), weights=(3.0, 1.0), **kw), p)
-    one = [make_objective(robot, ObjectiveSpec(tasks=(t,), **kw), p).value(p)[0] for t in ("stand", "nominal-trot")]
-    assert np.isclose(both.value(p)[0], (3 * one[0] + one[1]) / 4, rtol=1e-10)  # different compilations (vmap widths, modes) round differently: measured ≤ 2e-13
+    # 320 steps, stand and nominal trot: the rollouts of test_report's run, compiled once
+    both = make_objective(robot, ObjectiveSpec(metric="smav", steps=320, tasks=("stand", "nominal-trot"),
+                                               weights=(3.0, 1.0)), p)
+    per_task = evaluate(robot, p, steps=320, tasks=("stand", "nominal-trot"))["tasks"]
+    one = [per_task[t]["metrics"]["smav"] for t in ("stand", "nominal-trot")]  # (the femur has no loops: no barrier)
+    assert np.isclose(both.value(p)[0], (3 * one[0] + one[1]) / 4, rtol=1e-10)  # other compilations (vmap widths, modes) round otherwise

@@ -25,21 +25,27 @@ def test_groups():
     assert groups(("a",), 4) == [("a",)]
 
 
-def test_split_equals_one_process():
-    robot = get_robot("dog-v3")
-    p = robot.vector(robot.presets["paper:V3-PZR"])
-    obj = make_objective(robot, ObjectiveSpec(metric="pzr", steps=80), p, fixed=("a2", "xi"))
+# Dog V3 (four tasks, closed chains: the loop gaps are combined too) is the slow tier; CI runs the
+# femur on two tasks, whose shares are test_optimize_with_task_workers' (compiled once).
+@pytest.mark.parametrize("name, preset, spec, refused", [
+    ("dog-v2-femur", None, ObjectiveSpec(metric="pzr", steps=100, tasks=("stand", "nominal-trot")), ("p1", 0.05)),
+    pytest.param("dog-v3", "paper:V3-PZR", ObjectiveSpec(metric="pzr", steps=80), ("a3", 0.36), marks=pytest.mark.slow),
+], ids=["dog-v2-femur", "dog-v3"])
+def test_split_equals_one_process(name, preset, spec, refused):
+    robot = get_robot(name)
+    p = robot.vector(robot.presets[preset]) if preset else robot.defaults()
+    obj = make_objective(robot, spec, p, fixed=("a2", "xi") if preset else ())
     split = SplitObjective(obj, 2)
     try:
         x = p[[robot.names.index(n) for n in obj.free]]
         v1, aux1, g1 = obj.value_and_grad(x)
         v2, aux2, g2 = split.value_and_grad(x)
-        assert abs(v2 - v1) <= 1e-10 * abs(v1)  # different compilations (vmap widths, modes) round differently: measured ≤ 2e-13
+        assert abs(v2 - v1) <= 1e-10 * abs(v1)  # other compilations (vmap widths, modes) round otherwise
         assert np.abs(g2 - g1).max() <= 1e-9 * np.abs(g1).max()
         for k, v in aux1.items():
             assert abs(aux2[k] - v) <= 1e-11 * max(abs(v), 1.0), k  # (loop gaps ~1e-9 m: round-off is absolute)
         bad = x.copy()
-        bad[obj.free.index("a3")] = 0.36  # the upper five-bar cannot close
+        bad[obj.free.index(refused[0])] = refused[1]  # the upper five-bar cannot close; the femur cannot reach
         with pytest.raises(InfeasibleDesignError):
             split.value_and_grad(bad)
     finally:
@@ -57,20 +63,22 @@ def test_optimize_with_task_workers(tmp_path, capsys):
 
 def test_design_pool_equals_one_process():
     robot = get_robot("dog-v2-femur")
-    obj = make_objective(robot, ObjectiveSpec(metric="pzr", steps=60, tasks=("stand", "nominal-trot")),
+    # test_batch's objective: its compiled batch of four is this process's too
+    obj = make_objective(robot, ObjectiveSpec(metric="pzr", steps=80, tasks=("stand", "nominal-trot")),
                          robot.defaults())
     X = np.array([[0.15], [0.2], [0.05], [0.3]])  # 0.05 m: cannot reach the stance depth
-    one = obj.many(X, grad=True)
+    # in two batches of two: the program each worker loads, compiled here once (not by both at once)
+    one = obj.many(X[:2], grad=True) + obj.many(X[2:], grad=True)
     with DesignPool(obj, 2) as pool:
         two = pool.many(X, grad=True)
-        assert len(pool.many(X[:1])) == 1  # fewer rows than workers
+        assert len(pool.many(X[:1], grad=True)) == 1  # fewer rows than workers
         pool.procs[1].kill()  # a worker that dies (out of memory, say) is an error, not a hang
         pool.procs[1].join()
         with pytest.raises(RunError, match="worker process ended"):
-            pool.many(X)
+            pool.many(X, grad=True)
     assert len(two) == len(X) and "stance depth" in two[2]["error"] and "error" in one[2]
     for a, b in zip(one, two):
         if "error" in a:
             continue
-        assert abs(b["L"] - a["L"]) <= 1e-10 * abs(a["L"])  # different compilations (vmap widths, modes) round differently: measured ≤ 2e-13
+        assert abs(b["L"] - a["L"]) <= 1e-10 * abs(a["L"])  # other compilations (vmap widths, modes) round otherwise
         assert np.abs(b["grad"] - a["grad"]).max() <= 1e-10 * np.abs(a["grad"]).max()
