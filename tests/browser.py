@@ -45,7 +45,8 @@ def look(page_path: str) -> dict:
         page.on("pageerror", lambda e: out["problems"].append(f"page error: {e}"))
         page.on("requestfailed", lambda r: out["problems"].append(f"request failed: {r.url}"))
         page.goto(Path(page_path).resolve().as_uri())
-        page.wait_for_function("document.body.dataset.animationReady === '1'", timeout=15000)
+        # (60 s: the suite runs a process per core, and a loaded machine draws slower)
+        page.wait_for_function("document.body.dataset.animationReady === '1'", timeout=60000)
         out["sections"] = page.evaluate("Object.fromEntries([...document.querySelectorAll('section')]"
                                         ".map(s => [s.id, s.innerText]))")
         out["missing_notes"] = page.locator("section#status .missing").count()
@@ -64,7 +65,7 @@ def look(page_path: str) -> dict:
         if "nominal-trot" in tasks:  # a trot moves: two screenshots 0.4 s apart differ, and the clock runs
             page.select_option("#anim-engine", "legopt")
             page.select_option("#anim-task", "nominal-trot")
-            page.wait_for_function("document.getElementById('anim-time').textContent > 't = 1.6'", timeout=15000)
+            page.wait_for_function("document.getElementById('anim-time').textContent > 't = 1.6'", timeout=60000)
             a, ta = canvas.screenshot(), page.inner_text("#anim-time")
             page.wait_for_timeout(400)
             out["moves"] = canvas.screenshot() != a and page.inner_text("#anim-time") != ta

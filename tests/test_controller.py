@@ -81,8 +81,8 @@ def test_controller_qp_matches_independent_solver(name, preset):
     p = robot.vector(robot.presets[preset]) if preset else robot.defaults()
     for qp in controller_qps(robot, p):
         Q, c, A, b, G, l = (np.asarray(a) for a in qp)
-        ref = qpsolvers.solve_qp(Q, c, G, l, A, b, solver="clarabel", tol_gap_abs=1e-10, tol_gap_rel=1e-10,
-                                 tol_feas=1e-10)  # reachable on any rounding path; compared at 1e-6
+        ref = qpsolvers.solve_qp(Q, c, G, l, A, b, solver="clarabel", tol_gap_abs=1e-12, tol_gap_rel=1e-12,
+                                 tol_feas=1e-12)  # (at 1e-10 its solution of Dog V3's QP is off by 1.7e-3: measured)
         assert ref is not None
         sol = solve_qp(*qp, iterations=40, kappa=1e-11)
         scale = max(1.0, np.abs(ref).max())
@@ -98,6 +98,7 @@ def test_qp_failure_is_reported_not_silent():
     robot = get_robot("dog-v3")
     res = evaluate(robot, robot.vector(robot.presets["paper:V3-SMAV+"]), steps=120, tasks=("crouched-trot",))
     fail = res["tasks"]["crouched-trot"]["tracking"]["qp_failure"]
+    # (the window brackets the failure inside the trot; its exact step is one rounding path's)
     assert fail is not None and 60 < fail["step"] < 120 and fail["primal_residual"] > 1e-6
 
 

@@ -42,7 +42,7 @@ def _look(page: Path) -> dict:
     if not CHROMIUM.exists():
         pytest.fail(f"{CHROMIUM} is missing: `make test` installs Debian's chromium (apt-get install chromium)")
     done = subprocess.run([sys.executable, str(Path(__file__).with_name("browser.py")), str(page)],
-                          capture_output=True, text=True, timeout=240)
+                          capture_output=True, text=True, timeout=600)
     assert done.returncode == 0, done.stderr[-3000:]
     return json.loads(done.stdout)
 

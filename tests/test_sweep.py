@@ -53,7 +53,9 @@ def test_workers_equal_one_by_one(tmp_path, sequential, capsys):
     out = json.loads(capsys.readouterr().out)
     assert [j["name"] for j in out["jobs"]] == ["smav", "pzr"] and all(j["status"] == "finished" for j in out["jobs"])
     jobs, _, _ = read_sweep(f)
-    for j in jobs:  # bit for bit: the optimizer and the rollouts are deterministic
+    # bit for bit: the optimizer and the rollouts are deterministic, and every process here runs the same
+    # compiled programs on the same machine (across machines this would need a tolerance)
+    for j in jobs:
         assert _final(run_job(j)) == sequential[j.name]  # (the folder is finished: this reads it back)
     assert (tmp_path / "res" / "table.txt").read_text().count("→") >= 2
     summary = json.loads((tmp_path / "res" / "sweep.json").read_text())
