@@ -58,6 +58,12 @@ class Outputs:
         self._folder(path.parent, option)
         return path
 
+    def make(self, path, option: str) -> Path:
+        """A folder the command makes now (removed again if the command fails while it is empty)."""
+        path = self.folder(path, option)
+        self._folder(path, option)
+        return path
+
     def discard(self) -> None:
         """After a failure: remove the folders made for the outputs, if they are still empty."""
         for d in reversed(self.made):

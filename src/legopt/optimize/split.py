@@ -21,6 +21,7 @@ import numpy as np
 
 from .. import metrics as mt
 from .store import RunError
+from .workers import die_with_parent
 
 _MAX_KEYS = ("cond_max", "qp_primal_max", "qp_dual_max", "loop_residual_max", "joint_range_violation_max",
              "stance_height_error_max")
@@ -39,6 +40,7 @@ def groups(tasks, n: int) -> list[tuple[str, ...]]:
 
 
 def _worker(conn, robot_key, spec, tasks, parts):
+    die_with_parent()
     import jax.numpy as jnp
 
     import legopt  # noqa: F401  (x64, the compile cache)
@@ -152,6 +154,7 @@ class SplitObjective:
 
 
 def _many_worker(conn, robot_key, spec, base, fixed):
+    die_with_parent()
     import legopt  # noqa: F401  (x64, the compile cache)
 
     from ..designs import from_key

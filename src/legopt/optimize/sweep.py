@@ -56,6 +56,17 @@ def _label(value) -> str:
     return Path(str(value)).stem if str(value).endswith((".toml", ".json")) else str(value)
 
 
+def _folder_name(name, where: str) -> str:
+    """A job's name: one plain folder name inside the sweep's out (no path, so no job writes elsewhere,
+    and no two spellings of one folder)."""
+    if not isinstance(name, str) or not name.strip():
+        raise ConfigError(f"{where}: name = {name!r}: a job needs a non-empty name (its run folder)")
+    if name in (".", "..") or any(c in name for c in "/\\\0") or name != name.strip() or name.startswith("."):
+        raise ConfigError(f"{where}: name = {name!r} is not a plain folder name (no /, no leading dot or space): "
+                          f"each job's run folder lies inside the sweep's out")
+    return name
+
+
 def read_sweep(path) -> tuple[list[Job], str, int | None]:
     """The jobs of a sweep file, its results folder and its worker count (None: the cores)."""
     path = Path(path)
@@ -77,7 +88,7 @@ def read_sweep(path) -> tuple[list[Job], str, int | None]:
         w = f"{where}: run {i + 1}"
         if not isinstance(job, dict) or "name" not in job:
             raise ConfigError(f"{w}: each [[run]] needs a name (its run folder)")
-        raw.append((str(job["name"]), {k: v for k, v in job.items() if k != "name"}, w))
+        raw.append((_folder_name(job["name"], w), {k: v for k, v in job.items() if k != "name"}, w))
     grid = data.get("grid", {})
     for k, v in grid.items():
         if k not in _JOB_KEYS:
@@ -88,7 +99,8 @@ def read_sweep(path) -> tuple[list[Job], str, int | None]:
         keys = list(grid)
         for values in itertools.product(*(grid[k] for k in keys)):
             combo = dict(zip(keys, values))
-            raw.append(("_".join(_label(combo[k]) for k in keys), combo, f"{where}: grid {combo}"))
+            w = f"{where}: grid {combo}"
+            raw.append((_folder_name("_".join(_label(combo[k]) for k in keys), w), combo, w))
     if not raw:
         raise ConfigError(f"{where}: no job: give [[run]] entries or a [grid]")
     names = [n for n, _, _ in raw]
@@ -128,6 +140,9 @@ def run_job(job: Job, progress: bool = False) -> dict:
         return {"name": job.name, "out": job.out, "status": "finished", "result": result}
     except LegoptError as e:
         return {"name": job.name, "out": job.out, "status": "failed", "error": str(e)}
+    except Exception as e:  # noqa: BLE001  (a fault of legopt's own: this job fails, the other jobs go on)
+        return {"name": job.name, "out": job.out, "status": "failed",
+                "error": f"internal error {type(e).__name__}: {e} (please report it)"}
 
 
 def run_sweep(jobs: list[Job], workers: int | None = None, progress: bool = False, ray_address=None,
@@ -142,17 +157,46 @@ def run_sweep(jobs: list[Job], workers: int | None = None, progress: bool = Fals
     from concurrent.futures import ProcessPoolExecutor
 
     # spawn: a forked child would inherit XLA's threads mid-flight
-    with ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn")) as pool:
+    from .workers import die_with_parent
+
+    with ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn"),
+                             initializer=die_with_parent) as pool:
         return list(pool.map(run_job, jobs, [progress] * len(jobs)))
 
 
-def _on_ray(jobs, progress, address):
+def connect_ray(address: str | None, progress: bool = False) -> None:
+    """Start (address None or "") or join (host:port, "auto", ray://host:port) Ray, or a ConfigError that
+    names the address: checked before the sweep makes any folder."""
     try:
         import ray
     except ImportError:
         raise ConfigError("--ray needs Ray: pip install 'legopt[ray]'") from None
-    ray.init(address=address, ignore_reinit_error=True, log_to_driver=progress,
-             include_dashboard=False)
+    if address and address != "auto":
+        client = address.startswith("ray://")
+        host, sep, port = address.removeprefix("ray://").rpartition(":")
+        if not sep or not host or not port.isdigit() or not 0 < int(port) < 65536:
+            raise ConfigError(f"--ray {address}: expected host:port (e.g. 10.0.0.5:6379), ray://host:port or auto")
+        if client:
+            import importlib.util
+
+            if importlib.util.find_spec("grpc") is None:
+                raise ConfigError(f"--ray {address}: a ray:// address needs Ray's client: pip install 'ray[client]'")
+        import socket
+
+        try:  # ray.init would wait ~20 s before it says so
+            socket.create_connection((host, int(port)), timeout=5).close()
+        except OSError as e:
+            raise ConfigError(f"--ray {address}: no Ray cluster answers there ({e.strerror or e})") from None
+    try:
+        ray.init(address=address or None, ignore_reinit_error=True, log_to_driver=progress, include_dashboard=False)
+    except (ConnectionError, ValueError, RuntimeError, TimeoutError) as e:
+        raise ConfigError(f"--ray {address or '(local)'}: Ray did not start or connect: {str(e).splitlines()[0]}") from None
+
+
+def _on_ray(jobs, progress, address):
+    import ray
+
+    connect_ray(address, progress)
     remote = ray.remote(num_cpus=1)(run_job)
     try:
         return ray.get([remote.remote(j, progress) for j in jobs])

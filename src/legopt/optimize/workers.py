@@ -1,0 +1,40 @@
+"""Worker processes that die with their parent.
+
+A spawned worker (a sweep's job, a multi-start's, a TaskSplit's or DesignPool's) is a separate
+process: killed with SIGKILL, the parent cannot stop it, and it would finish its job, write into a
+run folder nobody watches and then idle forever (~720 MB each), with multiprocessing's resource
+tracker waiting on it. So each worker calls `die_with_parent()` first: on Linux the kernel kills
+it when its parent dies (prctl PR_SET_PDEATHSIG), and everywhere a watchdog thread ends it when
+it is re-parented (its parent id changes). The resource tracker ends by itself once the last
+process holding its pipe is gone.
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import sys
+import threading
+import time
+
+PR_SET_PDEATHSIG = 1  # linux/prctl.h
+
+
+def die_with_parent(poll_s: float = 1.0) -> None:
+    parent = os.getppid()
+    if sys.platform.startswith("linux"):
+        import ctypes
+
+        try:
+            ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
+        except (OSError, AttributeError):
+            pass  # the watchdog below still holds
+    if os.getppid() != parent or parent == 1:  # the parent died before the line above
+        os._exit(1)
+
+    def watch():
+        while os.getppid() == parent:
+            time.sleep(poll_s)
+        os._exit(1)
+
+    threading.Thread(target=watch, name="legopt-parent-watch", daemon=True).start()
