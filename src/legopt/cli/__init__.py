@@ -25,10 +25,16 @@ class _Parser(argparse.ArgumentParser):
 
 
 def _names(text: str) -> tuple[str, ...]:
-    """A comma list, e.g. --fix "a2, xi": names stripped, empty entries dropped, no repeats."""
-    out = tuple(dict.fromkeys(x.strip() for x in text.split(",") if x.strip()))
-    if not out:
+    """A comma list, e.g. --fix "a2, xi": names stripped; an empty entry or a repeat is refused (a typo
+    that would otherwise change what runs without a word)."""
+    out = tuple(x.strip() for x in text.split(","))
+    if not any(out):
         raise argparse.ArgumentTypeError(f"expected a comma-separated list of names, got {text!r}")
+    if not all(out):
+        raise argparse.ArgumentTypeError(f"an empty name between commas in {text!r}")
+    twice = sorted({x for x in out if out.count(x) > 1})
+    if twice:
+        raise argparse.ArgumentTypeError(f"{twice[0]} is given twice in {text!r}")
     return out
 
 

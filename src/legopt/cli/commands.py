@@ -217,8 +217,14 @@ def gradient(args, outputs: Outputs) -> dict:
         warnings.append(f"a closed chain passes near its singular pose along the rollouts (passive-joint κ up to "
                         f"{aux['cond_max']:.0f}): L is stiff at this design, and finite differences need steps far "
                         f"below 1e-5 to agree with the exact gradient")
-    return {**out, "value": value, "parts": aux, "gradient": dict(zip(obj.free, map(float, grad))),
-            "warnings": warnings}
+    out.update(value=value, parts=aux, gradient=dict(zip(obj.free, map(float, grad))), warnings=warnings)
+    if not (np.isfinite(value) and np.all(np.isfinite(grad))):  # nulls in the JSON: say why
+        from ..optimize.journal import rejection
+
+        why = "not finite" + (f": {rejection(aux, 0.0, np.zeros(1), (None, None)) or 'the rollout overflowed'}")
+        out.update({f"{k}_reason": why for k, ok in (("value", np.isfinite(value)), ("gradient", np.all(np.isfinite(grad))))
+                    if not ok})
+    return out
 
 
 def _resume_conflicts(args, cfg) -> list[str]:
@@ -306,7 +312,7 @@ def _multi_start(args, outputs: Outputs, extra: dict) -> dict:
     from ..optimize.objective import make_objective
     from ..optimize.run_file import resolve
     from ..optimize.starts import draw_starts, spread_of
-    from ..optimize.store import RunError
+    from ..optimize.store import RunError, read_json
     from ..optimize.sweep import Job, run_sweep
 
     entries = {**extra, **{k: getattr(args, k) for k in ("robot", "metric", "init", "fix", "tasks", "control", "steps")}}
@@ -316,7 +322,9 @@ def _multi_start(args, outputs: Outputs, extra: dict) -> dict:
     if index.exists():
         if not args.resume:
             raise RunError(f"{folder} already holds a multi-start; pass --resume to continue it, or choose another --out")
-        saved = json.loads(index.read_text())
+        saved = read_json(index, "multi-start index")
+        if not isinstance(saved, dict) or not {"k", "starts", "refused"} <= set(saved):
+            raise RunError(f"{index}: not a multi-start index (the file was edited?)")
         if saved["k"] != args.starts:
             raise RunError(f"--starts {args.starts}, but {folder} holds {saved['k']} starts: drop it, or use another --out")
         starts = [np.array([s["initial"][n] for n in cfg.robot.names]) for s in saved["starts"]]
@@ -370,12 +378,14 @@ def _multi_start(args, outputs: Outputs, extra: dict) -> dict:
 def sweep(args, outputs: Outputs) -> dict:
     from ..files import write_text
     from ..optimize.store import RunError
-    from ..optimize.sweep import read_sweep, run_sweep
+    from ..optimize.sweep import connect_ray, read_sweep, run_sweep
     from ..report.table import format_table, run_column
 
     jobs, out, workers = read_sweep(args.file)
     folder = outputs.folder(out, "the sweep's out")
-    folder.mkdir(exist_ok=True)
+    if args.ray is not None:
+        connect_ray(args.ray or None, args.progress is not silent)  # a bad address: before any folder
+    outputs.make(folder, "the sweep's out")
     watched = args.progress is not silent
     args.progress(f"sweep {args.file}: {len(jobs)} jobs → {out} "
                   + (f"on Ray{' at ' + args.ray if args.ray else ' (local)'}" if args.ray is not None

@@ -361,16 +361,23 @@ def _urdf_writer(tree: ModelTree, state):
     return write
 
 
+def _limit(v, what: str, path) -> float:
+    v = _number(v, f"[actuators] {what}", path)
+    if v <= 0:
+        raise DesignError(f"{path}: [actuators] {what} = {v:g} N m: a torque limit must be > 0")
+    return v
+
+
 def _torque_limits(tree: ModelTree, actuated_joints, given, path) -> tuple[float, ...]:
     limits = {j: tree.torque_limits.get(j) for j in actuated_joints}
     if given is not None:
         if isinstance(given, dict):
             for key, v in given.items():
                 for i in _match(list(actuated_joints), key, "torque_limits key", path):
-                    limits[actuated_joints[i]] = _number(v, f"torque_limits.{key}", path)
+                    limits[actuated_joints[i]] = _limit(v, f"torque_limits.{key}", path)
         else:
-            limits = {j: _number(given, "torque_limits", path) for j in actuated_joints}
-    missing = [j for j, v in limits.items() if v is None or v <= 0]
+            limits = {j: _limit(given, "torque_limits", path) for j in actuated_joints}
+    missing = [j for j, v in limits.items() if v is None or v <= 0]  # a model's 0: no limit given
     if missing:
         raise DesignError(f"{path}: no torque limit for {', '.join(missing)} in the model; give [actuators] torque_limits")
     return tuple(limits[j] for j in actuated_joints)
@@ -393,6 +400,11 @@ def load_robot_file(path) -> Robot:
     if len(foot_names) != len(DEFAULT_LEGS) or len(legs) != len(foot_names):
         raise DesignError(f"{path}: [feet] sites must name 4 feet (FL, FR, HL, HR) and legs as many, got "
                           f"{foot_names!r} and {list(legs)!r}")
+    for what, names in (("foot", foot_names), ("leg", legs)):
+        twice = sorted({n for n in names if list(names).count(n) > 1})
+        if twice:
+            raise DesignError(f"{path}: [feet] names the {what} {twice[0]!r} twice ({list(names)!r}): "
+                              f"give each of the four legs once")
     for f in foot_names:
         if f not in tree.site_names:
             hinged = f in tree.body_names
@@ -402,6 +414,8 @@ def load_robot_file(path) -> Robot:
     feet_idx = tuple(tree.site_names.index(f) for f in foot_names)
     if "radius" in feet:
         radius = _number(feet["radius"], "[feet] radius", path)
+        if radius < 0:
+            raise DesignError(f"{path}: [feet] radius = {radius:g} m is negative")
     else:
         radii = [tree.sphere_radius.get(f) for f in foot_names]
         if None in radii:
@@ -411,6 +425,8 @@ def load_robot_file(path) -> Robot:
     stance = data["stance"]
     _check_keys(stance, "[stance]", "stance", path)
     height = _number(stance.get("height"), "[stance] height", path)
+    if height <= 0:
+        raise DesignError(f"{path}: [stance] height = {height:g} m must be above the ground (> 0)")
     guess = np.zeros(len(tree.joint_names))
     g = stance.get("guess", {})
     if g == "home":

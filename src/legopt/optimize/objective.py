@@ -43,10 +43,17 @@ from ..designs.base import Robot
 from ..errors import ConfigError, DesignError
 from ..sim import tasks as tk
 from ..sim.initial_state import initial_state, solve_initial_state
-from ..sim.rollout import simulate
+from ..sim.rollout import check_horizon, simulate
 
 MODES = ("forward", "reverse", "fd")
 FD_STEP = 1e-5
+# (design, task) pairs one batched rollout may hold. XLA:CPU (jaxlib 0.10.2) deadlocks executing a
+# large batched rollout: every runtime thread idle, the caller waiting on a result that never comes
+# (measured, 4 tasks, at 10 steps as at 60, with Eigen's threads on or off: the Dog V2 femur finishes
+# 192 pairs and hangs at 256; Dog V3 finishes 64 and hangs at 128; issue 28). `Objective.many`
+# splits longer batches; 32 pairs (8 designs of 4 tasks) is where batching stops paying anyway
+# (docs/performance.md: 0.71 of the single-design cost per design at 8, 0.80 at 4).
+MAX_ROLLOUTS = 32
 
 
 @dataclass(frozen=True)
@@ -103,6 +110,7 @@ def design_losses(robot: Robot, spec: ObjectiveSpec, p, guess, s0: bool = True):
     """
     gait = tk.gait_for(robot) if spec.gait is None else spec.gait
     x0 = None if s0 else jax.lax.stop_gradient(initial_state(robot, p, guess)[0])
+    check_horizon(robot.topology, spec.steps, len(spec.tasks))
     sim = lambda ref: simulate(robot, p, guess, ref, spec.steps, spec.wbc, gait, x0=x0)  # noqa: E731
     return losses_of(robot, spec, jax.vmap(sim)(tk.reference(spec.tasks, robot, gait, p, spec.wbc)))
 
@@ -142,6 +150,7 @@ def batch_losses(robot: Robot, spec: ObjectiveSpec, P, guesses):
     """
     gait = tk.gait_for(robot) if spec.gait is None else spec.gait
     B, T = P.shape[0], len(spec.tasks)
+    check_horizon(robot.topology, spec.steps, B * T)
     refs = jax.vmap(lambda p: tk.reference(spec.tasks, robot, gait, p, spec.wbc))(P)  # (B, T, …): p sets control numbers
     flat_refs = jax.tree_util.tree_map(lambda a: a.reshape(B * T, *a.shape[2:]), refs)  # pair i = (design i // T, task i % T)
     trajs = jax.vmap(lambda p, g, ref: simulate(robot, p, g, ref, spec.steps, spec.wbc, gait))(
@@ -325,13 +334,26 @@ class Objective:
         if not ok:
             return [{"error": errors[i]} for i in range(len(X))]
         rows = [r if r is not None else ok[0] for r in rows]  # a stand-in keeps the batch's shape
-        P, G = jnp.asarray(np.stack([r[0] for r in rows])), jnp.asarray(np.stack([r[1] for r in rows]))
+        P, G = np.stack([r[0] for r in rows]), np.stack([r[1] for r in rows])
+        # At most MAX_ROLLOUTS (design, task) pairs a call (XLA:CPU deadlocks on large ones: see MAX_ROLLOUTS);
+        # a longer batch goes in chunks of one size (the last padded), so it compiles once.
+        T = len(self._spec.tasks)
+        size = len(X) if len(X) * T <= MAX_ROLLOUTS else max(1, MAX_ROLLOUTS // T)
+        parts = []
+        for i in range(0, len(X), size):
+            pad = max(0, i + size - len(X))
+            Pc, Gc = (np.concatenate([A[i:i + size], np.repeat(A[:1], pad, axis=0)]) for A in (P, G))
+            if grad:
+                (_, (v, a)), g = _batch_value_and_grad(self.robot, self._spec, jnp.asarray(Pc), self._w, jnp.asarray(Gc))
+                g = np.asarray(g)[:, self._free_idx]
+            else:
+                (v, a), g = _batch_value(self.robot, self._spec, jnp.asarray(Pc), self._w, jnp.asarray(Gc)), None
+            n = size - pad
+            parts.append((np.asarray(v)[:n], {k: np.asarray(x)[:n] for k, x in a.items()}, None if g is None else g[:n]))
+        vals = np.concatenate([pt[0] for pt in parts])
+        aux = {k: np.concatenate([pt[1][k] for pt in parts]) for k in parts[0][1]}
         if grad:
-            (_, (vals, aux)), g = _batch_value_and_grad(self.robot, self._spec, P, self._w, G)
-            g = np.asarray(g)[:, self._free_idx]
-        else:
-            vals, aux = _batch_value(self.robot, self._spec, P, self._w, G)
-        vals, aux = np.asarray(vals), {k: np.asarray(v) for k, v in aux.items()}
+            g = np.concatenate([pt[2] for pt in parts])
         out = []
         for i in range(len(X)):
             if i in errors:

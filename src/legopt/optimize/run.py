@@ -16,6 +16,7 @@ from ..errors import LegoptError
 from ..export import export_design
 from ..progress import first_use
 from ..sim.initial_state import solve_initial_state
+from ..sim.rollout import check_horizon
 from ..sim.tasks import gait_for, horizon_problem
 from ..sim.tasks import names as task_names
 from .config import RunConfig, load_config, run_config
@@ -33,6 +34,7 @@ def check(cfg: RunConfig, objective=None):
     """Everything that can refuse a run before it starts, raising a one-line error: bounds, the fixed
     set, the horizon, a linkage that cannot close. Returns the objective."""
     cfg.robot.check_bounds(cfg.p0)
+    check_horizon(cfg.robot.topology, cfg.spec.steps, len(cfg.spec.tasks))
     obj = objective if objective is not None else make_objective(cfg.robot, cfg.spec, cfg.p0, cfg.fixed)
     why = horizon_problem(cfg.spec.tasks, cfg.spec.steps, cfg.spec.gait or gait_for(cfg.robot), robot=cfg.robot)
     if why:

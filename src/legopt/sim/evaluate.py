@@ -10,13 +10,41 @@ import numpy as np
 
 from .. import metrics as mt
 from ..control import planner as pl
+from ..control.qp import converged
 from ..control.wbc import WBCConfig
 from ..designs.base import Robot
+from ..errors import ConfigError
 from ..model.tree import total_mass
 from . import tasks as tk
 from .initial_state import solve_initial_state
 from .rollout import rollouts
 from .tracking import tracking
+
+
+def diverged(tr, h: float = tk.H) -> str:
+    """Why a rollout's figures may be non-finite: the first step whose state or torques are not finite,
+    and the first step whose QP stopped converging ("" when neither happened)."""
+    state = np.concatenate([np.asarray(tr.q), np.asarray(tr.u), np.asarray(tr.tau)], axis=1)
+    parts = []
+    bad = ~np.isfinite(state).all(axis=1)
+    if bad.any():
+        k = int(np.argmax(bad))
+        parts.append(f"the rollout diverged: its state or torques are not finite from step {k} (t = {k * h:.3f} s)")
+    failed = ~converged(tr.qp_primal, tr.qp_dual)
+    if failed.any():
+        k = int(np.argmax(failed))
+        parts.append(f"the QP stopped converging at step {k} (t = {k * h:.3f} s)")
+    return "; ".join(parts)
+
+
+def explain(figures: dict, why: str) -> dict:
+    """Beside each non-finite figure (null in JSON) its reason, as `<name>_reason` (strict JSON carries
+    no NaN, and a null must say why)."""
+    out = dict(figures)
+    for k, v in figures.items():
+        if isinstance(v, float) and not np.isfinite(v) and f"{k}_reason" not in figures:
+            out[f"{k}_reason"] = why or "not finite (the rollout's figures overflowed)"
+    return out
 
 
 def evaluate(robot: Robot, p, steps: int | None = None, tasks=tk.DEFAULT, wbc: WBCConfig = WBCConfig(),
@@ -27,6 +55,12 @@ def evaluate(robot: Robot, p, steps: int | None = None, tasks=tk.DEFAULT, wbc: W
     tasks = tk.tasks(tasks, robot)
     steps = tk.horizon(tasks, steps)
     gait = tk.gait_for(robot) if gait is None else gait
+    w = tk.weights(tasks)
+    if not sum(w) > 0:  # checked before the rollout; one task alone is its own weighted figure
+        if len(tasks) > 1:
+            raise ConfigError(f"the weights of the tasks {', '.join(tk.names(tasks))} are all 0: nothing to weigh "
+                              f"the metrics by (give a task a weight > 0)")
+        w = (1.0,)
     solve_initial_state(robot, p)  # raises InfeasibleDesignError before any simulation
     guess = jnp.asarray(robot.initial_guess(p))
     refs = tk.reference(tasks, robot, gait, p, wbc)
@@ -48,8 +82,10 @@ def evaluate(robot: Robot, p, steps: int | None = None, tasks=tk.DEFAULT, wbc: W
                            stride_period=float(refs.stride_period[i]))
         figures["qp_iterations_mean"] = float(np.asarray(tr.qp_iterations).mean())
         figures["qp_iterations_max"] = int(np.asarray(tr.qp_iterations).max())
-        per_task[name] = {"metrics": m, "tracking": figures}
-    w = tk.weights(tasks)
+        why = diverged(tr, h)
+        per_task[name] = {"metrics": explain(m, why), "tracking": explain(figures, why)}
     weighted = {k: sum(wi * per_task[t.name]["metrics"][k] for wi, t in zip(w, tasks)) / sum(w) for k in mt.METRICS}
+    sick = [t.name for t in tasks if any(f"{k}_reason" in per_task[t.name]["metrics"] for k in mt.METRICS)]
+    weighted = explain(weighted, f"the metrics of {', '.join(sick)} are not finite" if sick else "")
     return {"robot": robot.name, "params": dict(zip(robot.names, map(float, p))), "steps": steps,
             "tasks": per_task, "weighted": weighted, "trajectories": trajs}

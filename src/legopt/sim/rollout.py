@@ -11,6 +11,7 @@ a pure function of the design vector p (and the host-computed stance guess), so
 
 from __future__ import annotations
 
+import os
 from functools import partial
 from typing import NamedTuple
 
@@ -23,6 +24,7 @@ from ..control.qp import SOLUTION_NAME
 from ..control.step import control_step, controller
 from ..control.wbc import WBCConfig
 from ..designs.base import Robot
+from ..errors import ConfigError
 from ..model import dynamics as dyn
 from ..model import loops
 from .initial_state import initial_state
@@ -76,10 +78,28 @@ def project(topo, geom, q, feet_target, stance):
     return dyn.integrate(q, -A.T @ y, 1.0)
 
 
+# Bytes a step of one rollout keeps, per float of its record: the record itself, and under reverse
+# mode the checkpointed carry and QP solution beside it (an estimate from below).
+KEPT_PER_RECORD_FLOAT = 8 * 4
+
+
+def check_horizon(topo, steps, batch: int = 1) -> None:
+    """Refuse a horizon whose records cannot fit in this machine's memory, before anything is traced
+    (2e9 steps would abort in XLA with std::bad_alloc; 1e20 is not even an int64)."""
+    per_step = batch * (52 + topo.nq + 2 * topo.nv + topo.nu_act + len(topo.loops)) * KEPT_PER_RECORD_FLOAT
+    need, have = steps * per_step, os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
+    if need > have:
+        what = "a rollout" if batch == 1 else f"{batch} rollouts at once"
+        raise ConfigError(f"steps = {steps}: {what} of that many steps keep at least {need / 2**30:.3g} GiB "
+                          f"({per_step} bytes a step), more than this machine's {have / 2**30:.3g} GiB of memory "
+                          f"(at most {have // per_step} steps)")
+
+
 def simulate(robot: Robot, p, guess, ref: pl.Reference, steps: int = N, wbc: WBCConfig = WBCConfig(),
              gait: pl.GaitConfig = pl.GaitConfig(), h: float = H, x0=None) -> Trajectory:
     """Roll out the task `ref` from the stance state x0(p) (or from the given base-and-hinge q0 `x0`)."""
     topo = robot.topology
+    check_horizon(topo, steps)
     geom = robot.build(p)
     q0, u0 = initial_state(robot, p, guess)
     if x0 is not None:
@@ -115,4 +135,5 @@ def rollouts(robot: Robot, p, guess, refs: pl.Reference, steps: int = N, wbc: WB
              gait: pl.GaitConfig = pl.GaitConfig(), h: float = H) -> Trajectory:
     """`simulate` of several tasks at once (refs stacked along a leading axis), compiled once per
     robot, horizon and controller: the Trajectory fields gain a leading task axis."""
+    check_horizon(robot.topology, steps, len(refs.height))
     return jax.vmap(lambda ref: simulate(robot, p, guess, ref, steps, wbc, gait, h))(refs)

@@ -58,6 +58,7 @@ from ..export import export_design
 from ..files import atomic, strict
 from ..model import loops
 from ..sim import tasks as tk
+from ..sim.rollout import check_horizon
 from ..sim.tracking import SETTLE_CHECK, roll_pitch_deg, tracking
 from .model import ModelTuning, ValidationError, actuator_map, connect_sites, foot_forces, foot_geoms, load_model, warnings
 
@@ -207,6 +208,7 @@ def validate(robot: Robot, p, task: str = "nominal-trot", steps: int | None = No
         raise ValidationError(f"time step dt = {s.dt} s must lie in (0, {tk.H}] s")
     p = np.asarray(p, dtype=float)
     topo = robot.topology
+    check_horizon(topo, steps)  # its traces are as large as a rollout's records
     m = load_model(export_design(robot, p), s.dt, s.integrator, s.tuning)
     d = mujoco.MjData(m)
     mujoco.mj_resetDataKeyframe(m, d, mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_KEY, "home"))
