@@ -5,6 +5,7 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
+from legopt.cli import main
 from legopt.designs import get_robot
 from legopt.designs.dog_v3 import PRESETS
 from legopt.errors import InfeasibleDesignError
@@ -75,3 +76,24 @@ def assert_one_line_error(main, argv, capsys, culprit: str) -> str:
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and culprit in err, err
     return err
+
+
+def _files(root):
+    return sorted(p.relative_to(root) for p in root.rglob("*"))
+
+
+def refused(argv, tmp_path, capsys, names=None, started=False):
+    """Run the command; assert exit 2, one line on stderr (naming `names`), nothing new under tmp_path.
+    `started`: the work had begun, so its progress lines may precede the one line."""
+    before = _files(tmp_path)
+    code = main(argv)
+    err = capsys.readouterr().err
+    assert code == 2, (argv, err)
+    lines = err.strip().splitlines()
+    if started:
+        lines = [line for line in lines if line.startswith("legopt ") or "Traceback" in line]
+    assert len(lines) == 1 and "Traceback" not in err, (argv, err)
+    for name in [names] if isinstance(names, str) else names or ():
+        assert name in lines[0], (argv, lines[0])
+    assert _files(tmp_path) == before, (argv, "left files behind")
+    return lines[0]

@@ -7,6 +7,7 @@ import sys
 
 import pytest
 
+from helpers import refused
 from legopt import __version__
 from legopt.cli import main
 from legopt.control import planner as pl
@@ -28,27 +29,6 @@ DESIGNS = {  # bad design files: content → what the one line must name
     "bounds": ('{"robot": "dog-v3", "params": {"a3": 0.5}}', "a3 = 0.5 m is out of bounds"),
     "typo": ('{"robot": "dog-v3", "parms": {}}', "unknown key(s) parms"),
 }
-
-
-def _files(root):
-    return sorted(p.relative_to(root) for p in root.rglob("*"))
-
-
-def refused(argv, tmp_path, capsys, names=None, started=False):
-    """Run the command; assert exit 2, one line on stderr (naming `names`), nothing new under tmp_path.
-    `started`: the work had begun, so its progress lines may precede the one line."""
-    before = _files(tmp_path)
-    code = main(argv)
-    err = capsys.readouterr().err
-    assert code == 2, (argv, err)
-    lines = err.strip().splitlines()
-    if started:
-        lines = [line for line in lines if line.startswith("legopt ") or "Traceback" in line]
-    assert len(lines) == 1 and "Traceback" not in err, (argv, err)
-    for name in [names] if isinstance(names, str) else names or ():
-        assert name in lines[0], (argv, lines[0])
-    assert _files(tmp_path) == before, (argv, "left files behind")
-    return lines[0]
 
 
 @pytest.fixture
