@@ -15,7 +15,7 @@ from legopt.cli import main
 from legopt.designs import get_robot
 from legopt.errors import InfeasibleDesignError
 from legopt.optimize.objective import ObjectiveSpec, make_objective
-from legopt.optimize.split import DesignPool, SplitObjective, groups
+from legopt.optimize.split import DesignPool, SplitObjective, TaskSplit, groups
 from legopt.optimize.store import RunError
 
 
@@ -52,12 +52,17 @@ def test_split_equals_one_process(name, preset, spec, refused):
         split.close()
 
 
-def test_optimize_with_task_workers(tmp_path, capsys):
+def test_optimize_with_task_workers(tmp_path, capsys, monkeypatch):
     out = tmp_path / "run"
+    calls = []
+    real = TaskSplit.__call__
+    monkeypatch.setattr(TaskSplit, "__call__", lambda self, p, guess: calls.append(len(self.procs)) or real(self, p, guess))
     assert main(["optimize", "--robot", "dog-v2-femur", "--steps", "100", "--tasks", "stand,nominal-trot",
                  "--max-iter", "1", "--task-workers", "2", "--out", str(out), "--json"]) == 0
     res = json.loads(capsys.readouterr().out)
     assert res["iterations"] == 1 and res["final"]["L"] < res["initial"]["L"]
+    assert calls and set(calls) == {2}  # every evaluation of the new run on the two workers (a fresh run
+    # had gone to one process: run.start handed its checked objective on, and the split was skipped)
     assert json.loads((out / "config.json").read_text())["options"]["task_workers"] == 2
 
 

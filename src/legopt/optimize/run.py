@@ -128,9 +128,9 @@ def start(out, cfg: RunConfig, progress=print, objective=None) -> dict:
     computed is lost; a retry starts clean). Once an evaluation is journaled the folder stays:
     `--resume` continues it.
     """
-    objective = check(cfg, objective)
+    check(cfg, objective)
     store = RunStore.create(out, run_config(cfg, out))
-    try:
+    try:  # (objective None: _optimize makes it, on worker processes with Options.task_workers > 1)
         return optimize(store, progress, objective)
     except BaseException as e:
         if isinstance(e, OptimizationError) or not store.evaluations():
