@@ -34,8 +34,9 @@ def files(root: Path) -> set[str]:
     return {str(p.relative_to(root)) for p in root.rglob("*")}
 
 
-def refused(cmd, here: Path, culprit: str, timeout: float = 120) -> dict:
-    """The contract: exit 2, one line on stderr that names the culprit, no traceback, no new file."""
+def refused(cmd, here: Path, culprit: str, timeout: float = 120, keeps=()) -> dict:
+    """The contract: exit 2, one line on stderr that names the culprit, no traceback, no new file
+    (but those in `keeps`: a sweep's summary of what it did)."""
     before = files(here.parent)
     t0 = time.perf_counter()
     try:
@@ -43,7 +44,7 @@ def refused(cmd, here: Path, culprit: str, timeout: float = 120) -> dict:
     except subprocess.TimeoutExpired:
         return {"ok": False, "why": f"no answer in {timeout:g} s (a hang)"}
     lines = r.stderr.strip().splitlines()
-    new = sorted(files(here.parent) - before)
+    new = sorted(files(here.parent) - before - set(keeps))
     why = []
     if r.returncode != 2:
         why.append(f"exit {r.returncode}")
@@ -166,6 +167,7 @@ def main() -> int:
 
     def binary(f):
         (f / "evaluations.jsonl").write_bytes(b"\xff\xfe\x00garbage\n" * 3)
+        (f / "result.json").unlink()  # as if killed: --resume continues from the journal
 
     def garbage(f):
         (f / "result.json").write_text("{not json")
@@ -194,7 +196,7 @@ def main() -> int:
     (here / "sw").mkdir()
     shutil.copytree(here / g, here / "sw" / "a")
     (here / "two.toml").write_text(f'out = "sw"\n{SWEEP_JOB}[[run]]\nname = "a"\n')
-    res = refused(["sweep", "two.toml", "--workers", "1"], here, "a: ")
+    res = refused(["sweep", "two.toml", "--workers", "1"], here, "a: ", keeps={"work/sw/sweep.json"})
     res["ok"] = res["ok"] and "result.json" in res.get("stderr", "")
     case("garbage result.json: sweep names the job", res)
     shutil.rmtree(here / "sw")

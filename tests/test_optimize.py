@@ -151,8 +151,12 @@ def test_resume_after_kill_equals_uninterrupted(tmp_path):
     resumed = run.optimize(store, progress=quiet, objective=bowl)
     assert bowl.calls == n_full - 3  # the journal answered the first three
     assert resumed["final"] == full["final"] and resumed["iterations"] == full["iterations"]
-    strip = lambda its: [{k: v for k, v in i.items() if k != "elapsed_s"} for i in its]  # noqa: E731 (wall time differs)
+    strip = lambda its: [{k: v for k, v in i.items() if k not in ("elapsed_s", "wall_s")} for i in its]  # noqa: E731 (wall time differs)
     assert strip(store.iterations()) == strip(RunStore(tmp_path / "a").iterations())
+    # the journal (each line checked against its checksum on reading) and the design, byte for byte
+    assert strip(store.evaluations()) == strip(RunStore(tmp_path / "a").evaluations())
+    for name in ("design.json", "design.xml"):
+        assert (tmp_path / "b" / name).read_bytes() == (tmp_path / "a" / name).read_bytes()
 
 
 def test_resume_refuses_a_changed_config(tmp_path):
