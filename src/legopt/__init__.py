@@ -3,13 +3,21 @@
 Importing legopt configures JAX once for every entry point (CLI, tests, benchmarks, scripts):
 float64, because derivatives are checked to 1e-9 against MuJoCo and finite differences, and a
 persistent compilation cache, so that a rollout compiles once per machine
-(JAX_COMPILATION_CACHE_DIR, default ~/.cache/legopt/jax).
+(JAX_COMPILATION_CACHE_DIR, default ~/.cache/legopt/jax), and one thread in XLA:CPU's pool (below).
 """
 
 import os
 from pathlib import Path
 
-import jax
+# One thread in XLA:CPU's worker pool, set before JAX makes its CPU client. With more, jaxlib 0.10's
+# batched LAPACK kernels (QR, triangular solve) split a large batch over the pool and each blocks a
+# pool thread while it waits for its pieces: two at once deadlocked on 2 cores (issue 28: a batch of
+# 256 femur or 96 Dog V3 rollouts, `--starts 40`). With one thread jaxlib never splits
+# (jaxlib/cpu/lapack_kernels.cc, GetLapackBatchChunkSize; fixed upstream after jax 0.11.0, jax#36927).
+# legopt's parallelism is its processes (sweeps, TaskSplit, DesignPool), which inherit this.
+os.environ.setdefault("PJRT_NPROC", "1")
+
+import jax  # noqa: E402
 
 jax.config.update("jax_enable_x64", True)
 jax.config.update("jax_compilation_cache_dir",

@@ -47,12 +47,14 @@ from ..sim.rollout import check_horizon, simulate
 
 MODES = ("forward", "reverse", "fd")
 FD_STEP = 1e-5
-# (design, task) pairs one batched rollout may hold. XLA:CPU (jaxlib 0.10.2) deadlocks executing a
-# large batched rollout: every runtime thread idle, the caller waiting on a result that never comes
-# (measured, 4 tasks, at 10 steps as at 60, with Eigen's threads on or off: the Dog V2 femur finishes
-# 192 pairs and hangs at 256; Dog V3 finishes 64 and hangs at 128; issue 28). `Objective.many`
-# splits longer batches; 32 pairs (8 designs of 4 tasks) is where batching stops paying anyway
-# (docs/performance.md: 0.71 of the single-design cost per design at 8, 0.80 at 4).
+# (design, task) pairs one batched rollout may hold. A large batch deadlocked XLA:CPU on 2 cores
+# (issue 28; measured at 4 tasks: the Dog V2 femur finished 220 pairs and hung at 224, Dog V3 92 and
+# 96): jaxlib 0.10's LAPACK kernels split a batch over the worker pool once pairs × m² ≥ 200 000 (the
+# QP's m × m triangular solve: m = 30 and 46) and block a pool thread each while they wait. legopt
+# runs the pool on one thread, where they never split (legopt/__init__.py); this bound keeps a
+# process whose JAX started before legopt was imported safe too, up to m = 79. At 32 pairs (8
+# designs of 4 tasks) batching has stopped paying anyway (docs/performance.md: 0.71 of the
+# single-design cost per design at 8, 0.80 at 4).
 MAX_ROLLOUTS = 32
 
 
