@@ -16,6 +16,7 @@ at paper:V3-PZR over 4 × 508 steps: a two-task vmap compiles to other instructi
 from __future__ import annotations
 
 import multiprocessing as mp
+import os
 
 import numpy as np
 
@@ -39,8 +40,8 @@ def groups(tasks, n: int) -> list[tuple[str, ...]]:
     return out
 
 
-def _worker(conn, robot_key, spec, tasks, parts):
-    die_with_parent()
+def _worker(conn, parent, robot_key, spec, tasks, parts):
+    die_with_parent(parent)
     import jax.numpy as jnp
 
     import legopt  # noqa: F401  (x64, the compile cache)
@@ -111,7 +112,7 @@ class TaskSplit:
         self.conns, self.procs = [], []
         for g, parts in zip(self.groups, self.shares):
             a, b = ctx.Pipe()
-            proc = ctx.Process(target=_worker, args=(b, robot_key(robot), spec, g, parts), daemon=True)
+            proc = ctx.Process(target=_worker, args=(b, os.getpid(), robot_key(robot), spec, g, parts), daemon=True)
             proc.start()
             b.close()  # the child's end: with it closed here, a worker that dies is an EOFError, not a hang
             self.conns.append(a)
@@ -153,8 +154,8 @@ class SplitObjective:
         self.pool.close()
 
 
-def _many_worker(conn, robot_key, spec, base, fixed):
-    die_with_parent()
+def _many_worker(conn, parent, robot_key, spec, base, fixed):
+    die_with_parent(parent)
     import legopt  # noqa: F401  (x64, the compile cache)
 
     from ..designs import from_key
@@ -192,7 +193,7 @@ class DesignPool:
         for _ in range(max(1, n)):
             a, b = ctx.Pipe()
             proc = ctx.Process(target=_many_worker, daemon=True,
-                               args=(b, robot_key(obj.robot), obj.spec, np.asarray(obj.base), obj.fixed))
+                               args=(b, os.getpid(), robot_key(obj.robot), obj.spec, np.asarray(obj.base), obj.fixed))
             proc.start()
             b.close()
             self.conns.append(a)

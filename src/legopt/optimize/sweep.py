@@ -160,7 +160,7 @@ def run_sweep(jobs: list[Job], workers: int | None = None, progress: bool = Fals
     from .workers import die_with_parent
 
     with ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn"),
-                             initializer=die_with_parent) as pool:
+                             initializer=die_with_parent, initargs=(os.getpid(),)) as pool:
         return list(pool.map(run_job, jobs, [progress] * len(jobs)))
 
 

@@ -3,7 +3,7 @@
 A spawned worker (a sweep's job, a multi-start's, a TaskSplit's or DesignPool's) is a separate
 process: killed with SIGKILL, the parent cannot stop it, and it would finish its job, write into a
 run folder nobody watches and then idle forever (~720 MB each), with multiprocessing's resource
-tracker waiting on it. So each worker calls `die_with_parent()` first: on Linux the kernel kills
+tracker waiting on it. So each worker calls `die_with_parent(parent pid)` first: on Linux the kernel kills
 it when its parent dies (prctl PR_SET_PDEATHSIG), and everywhere a watchdog thread ends it when
 it is re-parented (its parent id changes). The resource tracker ends by itself once the last
 process holding its pipe is gone.
@@ -20,8 +20,10 @@ import time
 PR_SET_PDEATHSIG = 1  # linux/prctl.h
 
 
-def die_with_parent(poll_s: float = 1.0) -> None:
-    parent = os.getppid()
+def die_with_parent(parent: int, poll_s: float = 1.0) -> None:
+    """End this process when `parent` (the pid that spawned it, passed by the parent: a child that
+    was re-parented before it got here, to init or a subreaper, must not take that for its parent)
+    is no longer its parent."""
     if sys.platform.startswith("linux"):
         import ctypes
 
@@ -29,7 +31,7 @@ def die_with_parent(poll_s: float = 1.0) -> None:
             ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
         except (OSError, AttributeError):
             pass  # the watchdog below still holds
-    if os.getppid() != parent or parent == 1:  # the parent died before the line above
+    if os.getppid() != parent:  # the parent died before the line above (this child was still importing)
         os._exit(1)
 
     def watch():
