@@ -212,7 +212,7 @@ def test_nulls_in_json_carry_their_reason(capsys, monkeypatch):
     tr = tr._replace(tau=np.where(np.arange(n)[:, None] >= 7, np.nan, 0.0) * np.ones((n, 3)), qp_primal=np.zeros(n),
                      qp_dual=np.zeros(n))
     why = diverged(tr)
-    assert why == "the rollout diverged: its state or torques are not finite from step 7 (t = 0.058 s)"
+    assert why == "its state or torques are not finite from step 7 (t = 0.058 s)"
     figures = explain({"smav": float("nan"), "pq": 1.0}, why)
     assert list(figures) == ["smav", "pq", "smav_reason"] and figures["smav_reason"] == why and figures["pq"] == 1.0
 
@@ -252,7 +252,7 @@ def _wait_for(pid, n, limit=120.0):
 def _killed(proc, n):
     """kill -9 proc once it has n descendants; those still alive 10 s later."""
     _wait_for(proc.pid, n)
-    time.sleep(2)
+    time.sleep(5)  # (a worker killed while still importing JAX dies when its import ends)
     kids = children(proc.pid)
     os.kill(proc.pid, signal.SIGKILL)
     proc.wait()
@@ -281,3 +281,29 @@ def test_no_worker_outlives_its_parent(tmp_path):
     proc = subprocess.Popen([sys.executable, "-c", owner], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     kids, left = _killed(proc, 2)
     assert not left, f"{len(left)} of {len(kids)} processes outlived a TaskSplit's owner"
+
+
+POOL = ("import legopt, jax.numpy as jnp, pathlib\n"
+        "jnp.linalg.qr(jnp.ones((64, 30, 30)))[0].block_until_ready()\n"
+        "print(sum(p.read_text().strip() == 'tf_XLAEigen' for p in pathlib.Path('/proc/self/task').glob('*/comm')))\n")
+
+
+def test_xla_cpu_pool_has_one_thread():
+    """The deadlock's cause removed: legopt runs XLA:CPU's pool on one thread (PJRT_NPROC=1, before JAX
+    makes its client), where jaxlib's LAPACK kernels never split a batch over it (legopt/__init__.py)."""
+    env = {k: v for k, v in os.environ.items() if k != "PJRT_NPROC"}
+    r = subprocess.run([sys.executable, "-c", POOL], capture_output=True, text=True, env=env, timeout=120)
+    assert r.returncode == 0 and r.stdout.strip() == "1", r.stderr
+
+
+@pytest.mark.slow
+def test_a_large_batch_does_not_deadlock():
+    """256 (design, task) pairs of the femur in one batched rollout (it hung from 224 with two pool threads)."""
+    code = ("import numpy as np, jax.numpy as jnp\nfrom legopt.designs import get_robot\n"
+            "from legopt.optimize import objective as ob\nrobot = get_robot('dog-v2-femur')\n"
+            "obj = ob.make_objective(robot, ob.ObjectiveSpec(steps=10), robot.defaults())\n"
+            "X = np.linspace(0.2, 0.3, 64)[:, None]\n"
+            "P = jnp.asarray(np.stack([obj.full(x) for x in X])); G = jnp.asarray(np.stack([obj.guess(x) for x in X]))\n"
+            "v, _ = ob._batch_value(obj.robot, obj._spec, P, obj._w, G)\nprint(np.isfinite(np.asarray(v)).all())\n")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0 and r.stdout.strip() == "True", r.stderr[-2000:]

@@ -2,7 +2,9 @@
 
 The contract with the user: bad input of any kind (an option, a design file, a run folder, an
 output path, Ctrl-C) gets one line on stderr and exit code 2, checked before the work where it
-can be, and nothing half-made is left behind. Choices come from the registries (robots,
+can be, and nothing half-made is left behind. A simulation that ran but did not track (simulate,
+evaluate, validate: its state or QP diverged, or the robot fell) prints its results, then one line
+saying when and why, and exits with code 3 (NOT_TRACKED); its JSON's "status" says the same. Choices come from the registries (robots,
 metrics, tasks), and comma lists are parsed in one place.
 """
 
@@ -17,6 +19,8 @@ from pathlib import Path
 
 from .. import __version__
 from ..errors import LegoptError
+
+NOT_TRACKED = 3  # the exit code of a simulation that diverged or fell (2: bad input)
 
 
 class _Parser(argparse.ArgumentParser):
@@ -231,4 +235,7 @@ def main(argv=None) -> int:
         args.show(result, "csv")
     else:
         args.show(result)
+    if result.get("status") in ("diverged", "fell"):
+        print(f"legopt {args.command}: the simulation did not track: {result['status_reason']}", file=sys.stderr)
+        return NOT_TRACKED
     return 0

@@ -116,7 +116,7 @@ def simulate(args, outputs: Outputs) -> dict:
     from ..sim.evaluate import evaluate
 
     save = outputs.file(args.save, "--save") if args.save else None
-    spec = _one_task(args)
+    spec = _one_task(args, get_robot(args.robot))
     design = _design(args, (spec,))
     task, steps = spec.name, tk.horizon((spec,), args.steps)
     warnings = _horizon_warnings(design.robot, (spec,), steps)
@@ -124,7 +124,7 @@ def simulate(args, outputs: Outputs) -> dict:
         res = evaluate(design.robot, design.p, steps=steps, tasks=(spec,))
     traj = jax.tree_util.tree_map(lambda a: np.asarray(a[0]), res.pop("trajectories"))
     out = {"robot": design.robot.name, "task": task, "steps": steps, "params": design.params,
-           **res["tasks"][task], "warnings": warnings}
+           **res["tasks"][task], "status_reason": res["status_reason"], "warnings": warnings}
     if save:
         from ..report.plots import plot_trajectory
 
@@ -139,11 +139,12 @@ def simulate(args, outputs: Outputs) -> dict:
     return out
 
 
-def _one_task(args):
-    """simulate's and validate's --task: a name of Table I, or of the --tasks file (default: its first)."""
+def _one_task(args, robot):
+    """simulate's and validate's --task: a name of Table I at the robot's scale (as every command runs
+    them: sim/tasks.py), or of the --tasks file (default: its first)."""
     if args.tasks is None:
-        return tk.task(args.task or "nominal-trot")
-    ts = tk.tasks(_tasks(args))
+        return tk.task(args.task or "nominal-trot", robot)
+    ts = tk.tasks(_tasks(args), robot)
     if args.task is None:
         return ts[0]
     for t in ts:
@@ -490,7 +491,8 @@ def validate(args, outputs: Outputs) -> dict:
     if args.out:
         raise ConfigError("--out is the stride plot's PNG: it needs --stride-plot (for traces, use --save)")
     save = outputs.file(args.save, "--save") if args.save else None
-    specs = tk.tasks(_tasks(args)) if args.task == "all" else (_one_task(args),)
+    robot = get_robot(args.robot)
+    specs = tk.tasks(_tasks(args), robot) if args.task == "all" else (_one_task(args, robot),)
     design = _design(args, specs)
     if args.steps is None and args.duration is None:
         steps = tk.horizon(specs)
@@ -505,7 +507,8 @@ def validate(args, outputs: Outputs) -> dict:
         out["tasks"][task] = r.to_dict()
         if save:
             save_npz(r, save if len(names) == 1 else save.with_name(f"{save.stem}_{task}{save.suffix or '.npz'}"))
-    return out
+    fell = [f"{task} fell at t = {r['fall_time']:.3f} s: {r['cause']}" for task, r in out["tasks"].items() if r["fell"]]
+    return {**out, "status": "fell" if fell else "tracked", "status_reason": "; ".join(fell)}
 
 
 def _stride_plot(args, outputs: Outputs, steps, settings) -> dict:

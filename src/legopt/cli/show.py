@@ -37,7 +37,7 @@ def export(d: dict):
     print(f"wrote {d['out']} ({d['bytes']} bytes)")
 
 
-_HEADER = "  task              SMAV[N²m²]  PQ[W²]  PZR[W] τmax   dz[mm] rp[°]  dv[m/s] drift[mm] loop[m]"
+_HEADER = "  task              SMAV[N²m²]  PQ[W²]  PZR[W] τmax   dz[mm] rp[°]  dv[m/s] drift[mm] loop[m]  status"
 
 
 def _tracking_row(name, d):
@@ -45,7 +45,7 @@ def _tracking_row(name, d):
     speed = _num(tr.get("stride_speed_error_max_m_s"), ".3f", "   - ")
     print(f"  {name:14s} {m['smav']:9.1f} {m['pq']:9.1f} {m['pzr']:7.2f} {m['peak_torque_Nm']:6.1f} "
           f"{tr['height_error_max_m'] * 1e3:7.2f} {tr['roll_pitch_max_deg']:6.2f} {speed:>6s} "
-          f"{tr['stance_drift_max_m'] * 1e3:6.2f} {tr['loop_residual_max_m']:8.1e} {'ok' if tr['finite'] else 'NaN'}")
+          f"{tr['stance_drift_max_m'] * 1e3:6.2f} {_num(tr['loop_residual_max_m'], '8.1e'):>8s}  {d['status']}")
     if tr.get("qp_failure"):
         f = tr["qp_failure"]
         print(f"    ! QP did not converge at step {f['step']} (t = {f['t']:.3f} s): primal residual "

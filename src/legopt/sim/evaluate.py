@@ -10,7 +10,6 @@ import numpy as np
 
 from .. import metrics as mt
 from ..control import planner as pl
-from ..control.qp import converged
 from ..control.wbc import WBCConfig
 from ..designs.base import Robot
 from ..errors import ConfigError
@@ -18,7 +17,7 @@ from ..model.tree import total_mass
 from . import tasks as tk
 from .initial_state import solve_initial_state
 from .rollout import rollouts
-from .tracking import tracking
+from .tracking import outcome, qp_failure, tracking
 
 
 def diverged(tr, h: float = tk.H) -> str:
@@ -29,11 +28,10 @@ def diverged(tr, h: float = tk.H) -> str:
     bad = ~np.isfinite(state).all(axis=1)
     if bad.any():
         k = int(np.argmax(bad))
-        parts.append(f"the rollout diverged: its state or torques are not finite from step {k} (t = {k * h:.3f} s)")
-    failed = ~converged(tr.qp_primal, tr.qp_dual)
-    if failed.any():
-        k = int(np.argmax(failed))
-        parts.append(f"the QP stopped converging at step {k} (t = {k * h:.3f} s)")
+        parts.append(f"its state or torques are not finite from step {k} (t = {k * h:.3f} s)")
+    failed = qp_failure(tr)
+    if failed:
+        parts.append(f"its QP stopped converging at step {failed['step']} (t = {failed['step'] * h:.3f} s)")
     return "; ".join(parts)
 
 
@@ -83,9 +81,14 @@ def evaluate(robot: Robot, p, steps: int | None = None, tasks=tk.DEFAULT, wbc: W
         figures["qp_iterations_mean"] = float(np.asarray(tr.qp_iterations).mean())
         figures["qp_iterations_max"] = int(np.asarray(tr.qp_iterations).max())
         why = diverged(tr, h)
-        per_task[name] = {"metrics": explain(m, why), "tracking": explain(figures, why)}
+        status, reason = ("diverged", why) if why else outcome(figures)  # (why: with the step and time)
+        per_task[name] = {"status": status, "status_reason": reason, "metrics": explain(m, why),
+                          "tracking": explain(figures, why)}
     weighted = {k: sum(wi * per_task[t.name]["metrics"][k] for wi, t in zip(w, tasks)) / sum(w) for k in mt.METRICS}
     sick = [t.name for t in tasks if any(f"{k}_reason" in per_task[t.name]["metrics"] for k in mt.METRICS)]
     weighted = explain(weighted, f"the metrics of {', '.join(sick)} are not finite" if sick else "")
+    failed = [(n, t) for n, t in per_task.items() if t["status"] != "tracked"]
     return {"robot": robot.name, "params": dict(zip(robot.names, map(float, p))), "steps": steps,
+            "status": failed[0][1]["status"] if failed else "tracked",
+            "status_reason": "; ".join(f"{n} {t['status']}: {t['status_reason']}" for n, t in failed),
             "tasks": per_task, "weighted": weighted, "trajectories": trajs}

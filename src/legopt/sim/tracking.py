@@ -18,6 +18,11 @@ from ..control.qp import converged
 from .tasks import H, Task
 
 SETTLE_CHECK = 0.5  # tracking figures count from this time on, s
+# A run that leaves its reference height by more than this after SETTLE_CHECK, or rolls or pitches
+# more than this, fell (MuJoCo's validation stops there: validate.loop.FallCriteria).
+FALL_HEIGHT_M = 0.05
+FALL_ROLL_PITCH_DEG = 30.0
+STATUSES = ("tracked", "diverged", "fell")  # what a simulated task's figures say of it
 
 
 def stride_speeds(rec, gait: GaitConfig, h: float = H, stride_period: float | None = None):
@@ -131,3 +136,20 @@ def tracking(rec, spec: Task, gait: GaitConfig, mu: float, h: float = H, nominal
         figures["stride_speed_error_max_m_s"] = float(max(abs(v - vr) for v, vr, _ in strides))
         figures["stride_speed_tolerance_m_s"] = 0.1 * max(math.hypot(spec.speed, spec.lateral_speed), nominal_speed)
     return figures
+
+
+def outcome(figures: dict) -> tuple[str, str]:
+    """One of STATUSES for a task's tracking figures, and why ("" when it tracked): diverged (a state or
+    torque not finite, a QP that stopped converging), fell (FALL_HEIGHT_M, FALL_ROLL_PITCH_DEG)."""
+    if not figures.get("finite", True):
+        return "diverged", "its state or torques became non-finite"
+    f = figures.get("qp_failure")
+    if f:
+        return "diverged", (f"its QP stopped converging at step {f['step']} (t = {f['t']:.3f} s): the figures after it "
+                            f"are not physical")
+    dz, rp = figures.get("height_error_max_m", 0.0), figures.get("roll_pitch_max_deg", 0.0)
+    if dz > FALL_HEIGHT_M:
+        return "fell", f"its base left the reference height by {dz * 1e3:.0f} mm (> {FALL_HEIGHT_M * 1e3:.0f} mm)"
+    if rp > FALL_ROLL_PITCH_DEG:
+        return "fell", f"its base rolled or pitched {rp:.0f}° (> {FALL_ROLL_PITCH_DEG:g}°)"
+    return "tracked", ""

@@ -59,7 +59,7 @@ from ..files import atomic, strict
 from ..model import loops
 from ..sim import tasks as tk
 from ..sim.rollout import check_horizon
-from ..sim.tracking import SETTLE_CHECK, roll_pitch_deg, tracking
+from ..sim.tracking import FALL_HEIGHT_M, FALL_ROLL_PITCH_DEG, SETTLE_CHECK, roll_pitch_deg, tracking
 from .model import ModelTuning, ValidationError, actuator_map, connect_sites, foot_forces, foot_geoms, load_model, warnings
 
 
@@ -67,10 +67,10 @@ from .model import ModelTuning, ValidationError, actuator_map, connect_sites, fo
 class FallCriteria:
     """When a run counts as a fall (then it stops and reports why)."""
 
-    height_tol: float = 0.05  # |z − z_ref| after `settle`, m
+    height_tol: float = FALL_HEIGHT_M  # |z − z_ref| after `settle`, m
     height_tol_early: float = 0.10  # before `settle` (the start-up transient), m
     settle: float = SETTLE_CHECK  # s
-    roll_pitch_max_deg: float = 30.0
+    roll_pitch_max_deg: float = FALL_ROLL_PITCH_DEG
     # A QP whose equality residual is this large did not find a force distribution at all
     # (the state left what the controller can handle); smaller misses are only recorded.
     qp_primal_max: float = 1e-3
