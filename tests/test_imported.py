@@ -215,6 +215,8 @@ ROBOT_FILE_ERRORS = {  # file text → what the one line names
     'name = "x"\nmodel = "go2.urdf"\nnmae = 1\n[feet]\nsites = []\n[stance]\nheight = 0.3\n': "unknown key(s) nmae",
     'name = "x"\nmodel = "missing.urdf"\n[feet]\nsites = []\n[stance]\nheight = 0.3\n': "model file",
     'name = "x"\nmodel = "broken.urdf"\n[feet]\nsites = []\n[stance]\nheight = 0.3\n': "does not load",
+    'name = "x"\nmodel = "go2.urdf"\nbalance_inertia = "yes"\n[feet]\nsites = []\n[stance]\nheight = 0.3\n':
+        "balance_inertia = 'yes' must be true or false",
     'name = "x"\nmodel = "go2.urdf"\n[feet]\nsites = ["FL_foot", "FR_foot", "RL_foot", "RR_foot"]\nradius = 0.02\n'
     '[stance]\nheight = 0.3\n[[parameters]]\nname = "t"\nbounds = [0.1, 0.3]\nmoves = ["FL_knee"]\n': "FL_knee",
     'name = "x"\nmodel = "go2.urdf"\n[feet]\nsites = ["FL_foot", "FR_foot", "RL_foot", "RR_foot"]\nradius = 0.02\n'

@@ -58,6 +58,20 @@ def _task_rows(robot) -> list[dict]:
             for t in tk.for_robot(robot).values()]
 
 
+def _file_mass(robot) -> dict:
+    """A robot file's model: the sum of its own inertials, read from the file (beside total_mass_kg)."""
+    if not (robot.source or "").endswith(".toml"):
+        return {}
+    from ..designs.imported import file_mass
+    from ..designs.robot_file import model_of
+
+    model = model_of(robot.source)
+    m = file_mass(model)
+    return {"file_mass_kg": m} if m is not None else {
+        "file_mass_kg": None, "file_mass_reason": f"{model.name} is an MJCF: its bodies may take their masses from "
+                                                  f"their geoms (MuJoCo's rule), so only MuJoCo's sum is shown"}
+
+
 def info(args, outputs: Outputs) -> dict:
     from ..model import loops
     from ..model.tree import total_mass
@@ -78,6 +92,7 @@ def info(args, outputs: Outputs) -> dict:
         "actuated_joints": [topo.joint_names[d - 6] for d in topo.actuated_dofs],
         "torque_limits_Nm": dict(zip((topo.joint_names[d - 6] for d in topo.actuated_dofs), topo.torque_limits)),
         "total_mass_kg": float(total_mass(geom)),
+        **_file_mass(robot),
         "body_masses_kg": {n: float(m) for n, m in zip(topo.body_names, np.asarray(geom.mass))},
         "nominal_height_m": robot.nominal_height,
         "foot_radius_m": topo.foot_radius,

@@ -11,7 +11,8 @@ def info(d: dict):
     print(f"{d['robot']}: {d['description']}")
     print(f"  nq = {d['nq']}, nv = {d['nv']}, actuators = {d['actuators']} ({', '.join(d['actuated_joints'])})")
     limits = sorted(set(d["torque_limits_Nm"].values()))
-    print(f"  torque limits {', '.join(f'{t:g}' for t in limits)} N m; total mass {d['total_mass_kg']:.6f} kg; "
+    own = f" (the model file's inertials: {d['file_mass_kg']:.6f} kg)" if d.get("file_mass_kg") is not None else ""
+    print(f"  torque limits {', '.join(f'{t:g}' for t in limits)} N m; total mass {d['total_mass_kg']:.6f} kg{own}; "
           f"stance height {d['nominal_height_m']:g} m; foot radius {d['foot_radius_m']:g} m")
     if d["loops"]:
         print(f"  closed chains: {len(d['loops'])}; closure residual at the stance pose {d['closure_residual_m']:.2e} m")

@@ -110,12 +110,18 @@ def _missing_meshes(path: Path, spec) -> list[str]:
     return missing
 
 
-def _spec(path: Path) -> mujoco.MjSpec:
+def _spec(path: Path, balance_inertia: bool = False, inertia_from_geoms: bool = False) -> mujoco.MjSpec:
     try:
         spec = mujoco.MjSpec.from_file(str(path))
     except Exception as e:  # MuJoCo's parser: one line naming the file and what it says
-        raise DesignError(f"model {path} does not load: {str(e).strip().splitlines()[-1]}") from None
+        raise DesignError(f"model {path} does not load: {_reason(e)}") from None
     spec.compiler.fusestatic = False
+    # Physics as the file gives it: MuJoCo's URDF default takes a link's mass from its collision geoms
+    # when it has no <inertial> (ANYmal's base came out 81.5 kg for the file's 52.1 kg); here such a
+    # link is massless, unless the robot file says inertia_from_geoms = true.
+    if path.suffix.lower() == ".urdf" and not inertia_from_geoms:
+        spec.compiler.inertiafromgeom = mujoco.mjtInertiaFromGeom.mjINERTIAFROMGEOM_FALSE
+    spec.compiler.balanceinertia = balance_inertia
     missing = _missing_meshes(path, spec)
     for mesh in list(spec.meshes):
         spec.delete(mesh)
@@ -137,16 +143,36 @@ def _spec(path: Path) -> mujoco.MjSpec:
     return spec
 
 
-def read_model(path) -> ModelTree:
-    """The ModelTree of an MJCF (.xml) or URDF (.urdf) file."""
+def _reason(e: Exception) -> str:
+    """MuJoCo's whole message on one line (its last line alone names an element, not the cause)."""
+    return "; ".join(line.strip() for line in str(e).strip().splitlines() if line.strip())
+
+
+def file_mass(path) -> float | None:
+    """The sum of a URDF's <inertial> masses, read from its XML (None for an MJCF, whose bodies may take
+    their masses from their geoms by MuJoCo's rule)."""
+    import xml.etree.ElementTree as ET
+
+    path = Path(path)
+    if path.suffix.lower() != ".urdf":
+        return None
+    return float(sum(float(m.get("value")) for m in ET.parse(path).getroot().findall("link/inertial/mass")))
+
+
+def read_model(path, balance_inertia: bool = False, inertia_from_geoms: bool = False) -> ModelTree:
+    """The ModelTree of an MJCF (.xml) or URDF (.urdf) file: its inertials as the file gives them (see
+    _spec); balance_inertia lets MuJoCo raise an inertia that breaks the triangle inequality."""
     path = Path(path)
     if not path.is_file():
         raise DesignError(f"model file {path} not found")
-    spec = _spec(path)
+    spec = _spec(path, balance_inertia, inertia_from_geoms)
     try:
         m = spec.compile()
     except Exception as e:
-        raise DesignError(f"model {path} does not compile: {str(e).strip().splitlines()[-1]}") from None
+        why = _reason(e)
+        fix = ("; set balance_inertia = true in the robot file to let MuJoCo balance it (it changes the file's "
+               "inertia)") if "balanceinertia" in why and not balance_inertia else ""
+        raise DesignError(f"model {path} does not compile: {why}{fix}") from None
     d = mujoco.MjData(m)
     root = next(b for b in range(1, m.nbody) if m.body_parentid[b] == 0)
     free = [j for j in range(m.njnt) if m.jnt_bodyid[j] == root]
@@ -194,7 +220,8 @@ def read_model(path) -> ModelTree:
         ps = [own[i]] * (own[i][0] > 0) + [inertial(b) for b in welded if owner[b] == i]
         if not ps:
             raise DesignError(f"model {path}: body {m.body(bodies[i]).name} has no mass (MuJoCo needs one on every "
-                              f"moving body; give it an inertial)")
+                              f"moving body; give it an inertial" + ("" if inertia_from_geoms else
+                              ", or set inertia_from_geoms = true in the robot file to take it from its geoms") + ")")
         mi, ci, Ii = combine(*ps)
         mass[i], com[i], inertia[i] = float(mi), np.asarray(ci), np.asarray(Ii)
 

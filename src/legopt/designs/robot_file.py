@@ -4,6 +4,9 @@ feet, how the robot stands, its torque limits, and the design parameters and wha
     name = "go2"
     description = "Unitree Go2, thigh and calf lengths as design parameters"
     model = "example-robot-data:robots/go2_description/urdf/go2.urdf"   # or a path relative to this file
+    balance_inertia = false      # true: MuJoCo raises an inertia that breaks A + B >= C (changes the file's)
+    inertia_from_geoms = false   # true: a URDF link without <inertial> takes its mass from its collision
+                                 # geoms (MuJoCo's default); false: it is massless, as the file says
 
     [feet]                 # one per leg, in the planner's order: front left, front right, hind left, hind right
     sites = ["FL_foot", "FR_foot", "RL_foot", "RR_foot"]   # sites, or fixed bodies (a URDF's foot links)
@@ -62,7 +65,8 @@ DEFAULT_LEGS = ("FL", "FR", "HL", "HR")
 MASS_RULES = ("kept", "com", "rod")
 KINDS = ("length", "mass", "com")
 KEYS = {
-    "": {"name", "description", "model", "feet", "stance", "actuators", "tasks", "parameters", "presets"},
+    "": {"name", "description", "model", "feet", "stance", "actuators", "tasks", "parameters", "presets",
+         "balance_inertia", "inertia_from_geoms"},
     "feet": {"sites", "legs", "radius"},
     "stance": {"height", "guess"},
     "actuators": {"torque_limits", "passive"},
@@ -383,6 +387,12 @@ def _torque_limits(tree: ModelTree, actuated_joints, given, path) -> tuple[float
     return tuple(limits[j] for j in actuated_joints)
 
 
+def model_of(path) -> Path:
+    """The model file a robot file names."""
+    path = Path(path)
+    return model_path(str(read_toml(path, "robot file", DesignError).get("model", "")), path)
+
+
 def load_robot_file(path) -> Robot:
     """The Robot a robot file describes (every key, name and number checked, one line per error)."""
     path = Path(path)
@@ -391,7 +401,12 @@ def load_robot_file(path) -> Robot:
     for key in ("name", "model", "feet", "stance"):
         if key not in data:
             raise DesignError(f"{path}: missing key {key!r}")
-    tree = read_model(model_path(str(data["model"]), path))
+    flags = {}
+    for key in ("balance_inertia", "inertia_from_geoms"):
+        if not isinstance(data.get(key, False), bool):
+            raise DesignError(f"{path}: {key} = {data[key]!r} must be true or false")
+        flags[key] = data.get(key, False)
+    tree = read_model(model_path(str(data["model"]), path), **flags)
 
     feet = data["feet"]
     _check_keys(feet, "[feet]", "feet", path)
