@@ -60,12 +60,11 @@ def _task_rows(robot) -> list[dict]:
 
 def _file_mass(robot) -> dict:
     """A robot file's model: the sum of its own inertials, read from the file (beside total_mass_kg)."""
-    if not (robot.source or "").endswith(".toml"):
-        return {}
-    from ..designs.imported import file_mass
-    from ..designs.robot_file import model_of
+    from ..designs import file_mass, model_file
 
-    model = model_of(robot.source)
+    model = model_file(robot)
+    if model is None:
+        return {}
     m = file_mass(model)
     return {"file_mass_kg": m} if m is not None else {
         "file_mass_kg": None, "file_mass_reason": f"{model.name} is an MJCF: its bodies may take their masses from "

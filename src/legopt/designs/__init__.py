@@ -5,6 +5,7 @@ from pathlib import Path
 
 from ..errors import DesignError
 from .base import Design, Parameter, Robot, load_design, read_design_file, with_parameters
+from .imported import file_mass
 from .robot_file import load_robot_file
 from .dog_v2 import DOG_V2, DOG_V2_FEMUR
 from .dog_v3 import DOG_V3
@@ -39,6 +40,15 @@ def from_key(key: tuple) -> Robot:
     return with_parameters(get_robot(key[0]), key[1])
 
 
+def model_file(robot: Robot) -> Path | None:
+    """The model file (URDF or MJCF) of a robot from a robot file (None for a built-in)."""
+    if not (robot.source or "").endswith(".toml"):
+        return None
+    from .robot_file import model_of
+
+    return model_of(robot.source)
+
+
 @lru_cache(maxsize=None)
 def _robot_file(path: Path, mtime_ns: int) -> Robot:
     # one Robot per file version: compiled functions are cached per Robot (it is a static argument)
@@ -46,4 +56,4 @@ def _robot_file(path: Path, mtime_ns: int) -> Robot:
 
 
 __all__ = ["ROBOTS", "DEFAULT_ROBOT", "BASELINE_ROBOT", "Design", "Parameter", "Robot", "get_robot", "load_design",
-           "read_design_file", "robot_key", "from_key", "with_parameters"]
+           "read_design_file", "robot_key", "from_key", "with_parameters", "model_file", "file_mass"]
