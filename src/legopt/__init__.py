@@ -7,6 +7,7 @@ persistent compilation cache, so that a rollout compiles once per machine
 """
 
 import os
+import sys
 from pathlib import Path
 
 # One thread in XLA:CPU's worker pool, set before JAX makes its CPU client. With more, jaxlib 0.10's
@@ -17,11 +18,18 @@ from pathlib import Path
 # legopt's parallelism is its processes (sweeps, TaskSplit, DesignPool), which inherit this.
 os.environ.setdefault("PJRT_NPROC", "1")
 
-import jax  # noqa: E402
-
-jax.config.update("jax_enable_x64", True)
-jax.config.update("jax_compilation_cache_dir",
-                  os.environ.get("JAX_COMPILATION_CACHE_DIR", str(Path.home() / ".cache" / "legopt" / "jax")))
-jax.config.update("jax_persistent_cache_min_compile_time_secs", 1.0)
+# Without importing JAX (a worker process must reach its first line fast: optimize/workers.py), JAX reads
+# these when it is imported; a JAX imported before legopt gets them as config updates.
+_CONFIG = {"jax_enable_x64": True,
+           "jax_compilation_cache_dir": os.environ.get("JAX_COMPILATION_CACHE_DIR",
+                                                       str(Path.home() / ".cache" / "legopt" / "jax")),
+           "jax_persistent_cache_min_compile_time_secs": 1.0}
+if "jax" in sys.modules:
+    for _k, _v in _CONFIG.items():
+        sys.modules["jax"].config.update(_k, _v)
+else:
+    os.environ["JAX_ENABLE_X64"] = "1"
+    os.environ["JAX_COMPILATION_CACHE_DIR"] = _CONFIG["jax_compilation_cache_dir"]
+    os.environ.setdefault("JAX_PERSISTENT_CACHE_MIN_COMPILE_TIME_SECS", "1.0")
 
 __version__ = "0.1.0"

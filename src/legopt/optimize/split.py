@@ -17,12 +17,13 @@ from __future__ import annotations
 
 import multiprocessing as mp
 import os
+import pickle
 
 import numpy as np
 
 from .. import metrics as mt
+from . import workers
 from .store import RunError
-from .workers import die_with_parent
 
 _MAX_KEYS = ("cond_max", "qp_primal_max", "qp_dual_max", "loop_residual_max", "joint_range_violation_max",
              "stance_height_error_max")
@@ -40,8 +41,7 @@ def groups(tasks, n: int) -> list[tuple[str, ...]]:
     return out
 
 
-def _worker(conn, parent, robot_key, spec, tasks, parts):
-    die_with_parent(parent)
+def _worker(conn, robot_key, spec, tasks, parts):
     import jax.numpy as jnp
 
     import legopt  # noqa: F401  (x64, the compile cache)
@@ -112,7 +112,8 @@ class TaskSplit:
         self.conns, self.procs = [], []
         for g, parts in zip(self.groups, self.shares):
             a, b = ctx.Pipe()
-            proc = ctx.Process(target=_worker, args=(b, os.getpid(), robot_key(robot), spec, g, parts), daemon=True)
+            proc = ctx.Process(target=workers.run, daemon=True, args=(
+                os.getpid(), b, f"{__name__}:_worker", pickle.dumps((robot_key(robot), spec, g, parts))))
             proc.start()
             b.close()  # the child's end: with it closed here, a worker that dies is an EOFError, not a hang
             self.conns.append(a)
@@ -154,8 +155,7 @@ class SplitObjective:
         self.pool.close()
 
 
-def _many_worker(conn, parent, robot_key, spec, base, fixed):
-    die_with_parent(parent)
+def _many_worker(conn, robot_key, spec, base, fixed):
     import legopt  # noqa: F401  (x64, the compile cache)
 
     from ..designs import from_key
@@ -192,8 +192,9 @@ class DesignPool:
         self.conns, self.procs = [], []
         for _ in range(max(1, n)):
             a, b = ctx.Pipe()
-            proc = ctx.Process(target=_many_worker, daemon=True,
-                               args=(b, os.getpid(), robot_key(obj.robot), obj.spec, np.asarray(obj.base), obj.fixed))
+            proc = ctx.Process(target=workers.run, daemon=True, args=(
+                os.getpid(), b, f"{__name__}:_many_worker",
+                pickle.dumps((robot_key(obj.robot), obj.spec, np.asarray(obj.base), obj.fixed))))
             proc.start()
             b.close()
             self.conns.append(a)

@@ -3,7 +3,9 @@
 A spawned worker (a sweep's job, a multi-start's, a TaskSplit's or DesignPool's) is a separate
 process: killed with SIGKILL, the parent cannot stop it, and it would finish its job, write into a
 run folder nobody watches and then idle forever (~720 MB each), with multiprocessing's resource
-tracker waiting on it. So each worker calls `die_with_parent(parent pid)` first: on Linux the kernel kills
+tracker waiting on it. So each worker calls `die_with_parent(parent pid)` first (`run`, the entry of
+TaskSplit's and DesignPool's workers, and the sweep pool's initializer; `import legopt` does not
+import JAX, so a child gets there in a fraction of a second): on Linux the kernel kills
 it when its parent dies (prctl PR_SET_PDEATHSIG), and everywhere a watchdog thread ends it when
 it is re-parented (its parent id changes). The resource tracker ends by itself once the last
 process holding its pipe is gone.
@@ -40,3 +42,15 @@ def die_with_parent(parent: int, poll_s: float = 1.0) -> None:
         os._exit(1)
 
     threading.Thread(target=watch, name="legopt-parent-watch", daemon=True).start()
+
+
+def run(parent: int, conn, target: str, payload: bytes) -> None:
+    """A worker process's entry: die_with_parent first, then `target` ("module:function") on the
+    connection and the pickled arguments. The arguments travel pickled so that the child reaches this
+    line before it imports JAX (seconds on a loaded machine): a parent killed meanwhile takes it along."""
+    die_with_parent(parent)
+    import importlib
+    import pickle
+
+    module, _, name = target.partition(":")
+    getattr(importlib.import_module(module), name)(conn, *pickle.loads(payload))
