@@ -73,6 +73,8 @@ class ModelTree:
     site_bodies: tuple[int, ...]
     site_pos: np.ndarray  # (ns, 3) in the body's frame
     sphere_radius: dict  # site name → radius of a sphere geom centred there (a foot)
+    spheres: tuple  # every sphere geom of the robot: (body, centre in its frame, radius, the site at its MuJoCo
+                    # body's origin or None) — where a foot's sphere sits off its frame (ANYmal's)
     loops: tuple[tuple[str, int, int], ...]  # (name, site_a, site_b)
     guides: tuple[Guide, ...]
     base_size: tuple[float, float, float]
@@ -82,7 +84,7 @@ class ModelTree:
         return self.body_names.index(name)
 
 
-def _snap(v, tol=1e-12):
+def _snap(v, tol=1e-9):
     """Round near-zero and near-±1 components (axes read back through rotations)."""
     v = np.where(np.abs(v) < tol, 0.0, v)
     return np.where(np.abs(np.abs(v) - 1.0) < tol, np.sign(v), v)
@@ -122,6 +124,7 @@ def _spec(path: Path, balance_inertia: bool = False, inertia_from_geoms: bool = 
     if path.suffix.lower() == ".urdf" and not inertia_from_geoms:
         spec.compiler.inertiafromgeom = mujoco.mjtInertiaFromGeom.mjINERTIAFROMGEOM_FALSE
     spec.compiler.balanceinertia = balance_inertia
+    _positive_inertias(path, spec, balance_inertia)
     missing = _missing_meshes(path, spec)
     for mesh in list(spec.meshes):
         spec.delete(mesh)
@@ -141,6 +144,33 @@ def _spec(path: Path, balance_inertia: bool = False, inertia_from_geoms: bool = 
     if not roots[0].joints:
         roots[0].add_freejoint()  # a URDF has no floating base
     return spec
+
+
+def _positive_inertias(path: Path, spec, balance: bool):
+    """A link's inertia matrix must be positive definite. Files ship placeholders that are not (Go1's,
+    B1's, HyQ's root link: every entry 1e-6, products included, a rank-1 matrix): refused, naming every
+    such link, unless balance_inertia = true, which keeps the diagonal (drops the products of inertia;
+    the mass stays the file's) and tells so."""
+    bad = []
+    for b in spec.bodies:
+        full = np.asarray(b.fullinertia, dtype=float)
+        if not b.explicitinertial or not np.all(np.isfinite(full)):
+            continue
+        xx, yy, zz, xy, xz, yz = full
+        if np.linalg.eigvalsh(np.array([[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]]))[0] > 0:
+            continue
+        bad.append(b.name)
+        if balance:
+            b.fullinertia = [xx, yy, zz, 0.0, 0.0, 0.0]
+    if not bad:
+        return
+    which = ", ".join(bad[:4]) + (f" and {len(bad) - 4} more" if len(bad) > 4 else "")
+    if not balance:
+        raise DesignError(f"model {path} does not compile: the inertia of link(s) {which} is not positive definite "
+                          f"(MuJoCo: 'inertia must have positive eigenvalues'); set balance_inertia = true in the robot "
+                          f"file to keep their diagonal (it changes the file's inertia, not its mass)")
+    warnings.warn(f"{path.name}: balance_inertia: the products of inertia of {which} dropped (not positive definite)",
+                  ModelWarning, stacklevel=4)
 
 
 def _reason(e: Exception) -> str:
@@ -304,10 +334,11 @@ def read_model(path, balance_inertia: bool = False, inertia_from_geoms: bool = F
         limits[name] = bound
     actuated = (False, *(name in limits for name in joints))
 
-    spheres = {}
+    spheres, all_spheres = {}, []
     for g in range(m.ngeom):
         if m.geom_type[g] == mujoco.mjtGeom.mjGEOM_SPHERE and owner.get(m.geom_bodyid[g]) is not None:
             at = d.geom_xpos[g] - origin[owner[m.geom_bodyid[g]]]
+            all_spheres.append((owner[m.geom_bodyid[g]], at, float(m.geom_size[g, 0]), origin_site.get(m.geom_bodyid[g])))
             for s, (b, p) in enumerate(zip(site_bodies, site_pos)):
                 if b == owner[m.geom_bodyid[g]] and np.linalg.norm(p - at) < 1e-9:
                     spheres.setdefault(site_names[s], float(m.geom_size[g, 0]))
@@ -330,6 +361,6 @@ def read_model(path, balance_inertia: bool = False, inertia_from_geoms: bool = F
         attached=attached, rotation={m.body(b).name: d.xmat[b].reshape(3, 3).copy() for b in range(root, m.nbody)},
         links=links, path=path,
         site_names=tuple(site_names), site_bodies=tuple(site_bodies),
-        site_pos=site_pos, sphere_radius=spheres, loops=tuple(loops), guides=tuple(guides), base_size=base_size,
+        site_pos=site_pos, sphere_radius=spheres, spheres=tuple(all_spheres), loops=tuple(loops), guides=tuple(guides), base_size=base_size,
         home=home,
     )

@@ -4,17 +4,21 @@ feet, how the robot stands, its torque limits, and the design parameters and wha
     name = "go2"
     description = "Unitree Go2, thigh and calf lengths as design parameters"
     model = "example-robot-data:robots/go2_description/urdf/go2.urdf"   # or a path relative to this file
-    balance_inertia = false      # true: MuJoCo raises an inertia that breaks A + B >= C (changes the file's)
+    balance_inertia = false      # true: MuJoCo raises an inertia that breaks A + B >= C, and a link's inertia
+                                 # that is not positive definite keeps its diagonal (changes the file's)
     inertia_from_geoms = false   # true: a URDF link without <inertial> takes its mass from its collision
                                  # geoms (MuJoCo's default); false: it is massless, as the file says
 
     [feet]                 # one per leg, in the planner's order: front left, front right, hind left, hind right
     sites = ["FL_foot", "FR_foot", "RL_foot", "RR_foot"]   # sites, or fixed bodies (a URDF's foot links)
     legs = ["FL", "FR", "HL", "HR"]                        # optional: the legs' names (default these)
-    radius = 0.022                                         # default: a sphere geom centred on the foot
+    radius = 0.022                                         # default: the sphere geom centred on the foot
+    offset = [0, 0, 0.0225]   # m: the sphere's centre from each foot's site or link, in the base's frame at
+                              # q = 0 (ANYmal's sits above its foot frame); default 0. It is the foot point
+                              # every command uses: contacts, the calf's length, the exported MJCF's sphere
 
     [stance]               # the stance pose: feet on the ground under the hips, the base level at `height`
-    height = 0.28
+    height = 0.28          # m: of the base's frame origin (the URDF's root link, the MJCF's root body) above the ground
     guess = { thigh_joint = 0.8, calf_joint = -1.5 }   # Newton's start: joint name (or its ending) → rad,
                                                        # or "home" (the model's keyframe); other joints 0
 
@@ -48,7 +52,7 @@ mass, its inertia scaled alike) and `kind = "com"` (a body's centre of mass move
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from importlib import metadata
 from pathlib import Path
 
@@ -67,7 +71,7 @@ KINDS = ("length", "mass", "com")
 KEYS = {
     "": {"name", "description", "model", "feet", "stance", "actuators", "tasks", "parameters", "presets",
          "balance_inertia", "inertia_from_geoms"},
-    "feet": {"sites", "legs", "radius"},
+    "feet": {"sites", "legs", "radius", "offset"},
     "stance": {"height", "guess"},
     "actuators": {"torque_limits", "passive"},
     "parameter": {"name", "kind", "unit", "bounds", "default", "moves", "mass", "body", "axis", "doc"},
@@ -311,8 +315,9 @@ def _fmt(v) -> str:
     return " ".join(f"{float(x):.12g}" for x in np.atleast_1d(v))
 
 
-def _urdf_writer(tree: ModelTree, state):
-    """p → the model's URDF with the design's joint origins and link inertials (None for an MJCF model)."""
+def _urdf_writer(tree: ModelTree, state, shift):
+    """p → the model's URDF with the design's joint origins and link inertials (None for an MJCF model);
+    `shift`: what [feet] offset added to the sites (a foot link's origin stays where the file has it)."""
     if tree.path.suffix.lower() != ".urdf":
         return None
     import xml.etree.ElementTree as ET
@@ -329,9 +334,9 @@ def _urdf_writer(tree: ModelTree, state):
 
     def write(p) -> str:
         placement, sites, own = state(np.asarray(p, dtype=float))
-        placement, sites = np.asarray(placement), np.asarray(sites)
+        placement, sites = np.asarray(placement), np.asarray(sites) - shift
         new, origin = world(placement, sites)
-        old, _ = world(tree.placement, tree.site_pos)
+        old, _ = world(tree.placement, tree.site_pos - shift)
         root = ET.parse(tree.path).getroot()
         links = {name: (parent, body) for name, parent, body, _ in tree.links}
         for joint in root.iter("joint"):
@@ -427,14 +432,23 @@ def load_robot_file(path) -> Robot:
                               if hinged else f"neither a site nor a fixed body of the model (sites: "
                               f"{', '.join(tree.site_names)})"))
     feet_idx = tuple(tree.site_names.index(f) for f in foot_names)
+    shift = np.zeros_like(tree.site_pos)
+    if "offset" in feet:
+        off = feet["offset"]
+        if not isinstance(off, list) or len(off) != 3:
+            raise DesignError(f"{path}: [feet] offset must be [x, y, z] (m), got {off!r}")
+        shift[list(feet_idx)] = [_number(v, "[feet] offset", path) for v in off]
+        tree = replace(tree, site_pos=tree.site_pos + shift)
     if "radius" in feet:
         radius = _number(feet["radius"], "[feet] radius", path)
         if radius < 0:
             raise DesignError(f"{path}: [feet] radius = {radius:g} m is negative")
     else:
-        radii = [tree.sphere_radius.get(f) for f in foot_names]
+        radii = [next((r for b, at, r, _ in tree.spheres if b == tree.site_bodies[i]
+                       and np.linalg.norm(at - tree.site_pos[i]) < 1e-6), None) for i in feet_idx]
         if None in radii:
-            raise DesignError(f"{path}: no sphere geom at foot {foot_names[radii.index(None)]}: give [feet] radius")
+            raise DesignError(f"{path}: no sphere geom at foot {foot_names[radii.index(None)]}"
+                              + (" + [feet] offset" if "offset" in feet else "") + ": give [feet] radius")
         radius = float(radii[0])
 
     stance = data["stance"]
@@ -476,6 +490,12 @@ def load_robot_file(path) -> Robot:
                     site_bodies=tree.site_bodies, feet=feet_idx, legs=legs, torque_limits=limits, loops=tuple(loops),
                     foot_radius=radius, base_size=tree.base_size,
                     joint_ranges=tree.ranges if any(np.isfinite(r).any() for r in tree.ranges) else ())
+    for leg in legs:  # the WBC holds a stance foot in 3D: a leg with fewer hinges makes its QP singular
+        hinges = [b for b in topo.leg_bodies(leg) if actuated[b]]
+        if len(hinges) < 3:
+            raise DesignError(f"{path}: leg {leg} has {len(hinges)} actuated hinge(s) "
+                              f"({', '.join(tree.joint_names[b - 1] for b in hinges)}); the whole-body controller holds "
+                              f"each stance foot in 3D and needs at least 3 per leg")
     presets = data.get("presets", {})
     if not isinstance(presets, dict):
         raise DesignError(f"{path}: presets must be a table name → {{parameter = value}}")
@@ -484,7 +504,7 @@ def load_robot_file(path) -> Robot:
     return Robot(name, data.get("description", f"{name} ({path.name})"), topo, params, build,
                  lambda p: guess.copy(), height, presets=presets, guides=(lambda p: guides) if guides else None,
                  task_overrides=_task_overrides(data.get("tasks", {}), path), source=str(path),
-                 urdf=_urdf_writer(tree, state))
+                 urdf=_urdf_writer(tree, state, shift))
 
 
 def _ancestors(parents, b) -> list[int]:

@@ -40,7 +40,7 @@ def stance_residual(robot: Robot, p, qj):
     feet = dyn.site_positions(topo, geom, q)[jnp.array(topo.feet)]
     hips_world = joint_positions(geom)[jnp.array(topo.hip_bodies)] + q[:3]
     target_z = topo.foot_radius  # the sphere foot rests on the ground
-    haa = jnp.array([qj[i - 1] for i in range(1, topo.nb) if topo.axes[i] == ROLL_AXIS])
+    haa = jnp.array([qj[i - 1] for i in range(1, topo.nb) if tuple(map(abs, topo.axes[i])) == ROLL_AXIS])  # ±x
     return jnp.concatenate([
         loops.closure(topo, geom, q).reshape(-1),
         (feet[:, 0] - hips_world[:, 0]),
