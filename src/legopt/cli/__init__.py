@@ -110,6 +110,14 @@ def build_parser() -> argparse.ArgumentParser:
         task_list(p)
 
     command("info", c.info, show.info, "describe a design: masses, loops, closure at the stance pose, bounds, tasks")
+    p = command("robot", c.robot, show.robot, "robot init MODEL: draft a robot file (TOML) from a URDF or MJCF, "
+                                              "checked to stand", design=False)
+    p.add_argument("action", choices=("init",))
+    p.add_argument("model", help="a URDF or MJCF file, or PACKAGE:path inside a pip package "
+                                 "(e.g. example-robot-data:robots/a1_description/urdf/a1.urdf)")
+    p.add_argument("--out", default=None, help="the robot file to write (default robots/<model name>.toml)")
+    p.add_argument("--name", default=None, help="the robot's name (default: the file's stem)")
+    p.add_argument("--force", action="store_true", help="replace --out if it exists")
     p = command("export", c.export, show.export, "write the MJCF of a design (keyframe 'home' = solved stance)")
     p.add_argument("--out", required=True, help="output .xml file")
     p = command("simulate", c.simulate, show.simulate, "run one task under the whole-body controller")

@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from ..designs import Design, get_robot, load_design, read_design_file
-from ..errors import ConfigError, DesignError
+from ..errors import ConfigError, DesignError, LegoptError
 from ..progress import first_use, silent
 from ..sim import tasks as tk
 from .paths import Outputs
@@ -110,6 +110,32 @@ def info(args, outputs: Outputs) -> dict:
         "steps_per_task": tk.N,
         "home_qpos": [float(x) for x in rep.q0],
     }
+
+
+def robot(args, outputs: Outputs) -> dict:
+    """robot init: the draft written, then loaded and its stance solved as every command will."""
+    from ..designs import draft, file_mass, model_file
+    from ..files import write_text
+    from ..model.tree import total_mass
+    from ..sim.initial_state import solve_initial_state
+
+    stem = Path(args.model.rpartition(":")[2]).stem
+    out = outputs.file(args.out or Path("robots") / f"{stem}.toml", "--out")
+    if out.exists() and not args.force:
+        raise DesignError(f"--out {out} exists; give --force to replace it")
+    d = draft(args.model, out, args.name or (None if args.out else stem))
+    write_text(out, d.text)
+    try:
+        r = get_robot(str(out))  # (the registry's: the commands after it in this process reuse its compilations)
+        p = r.defaults()
+        rep = solve_initial_state(r, p)
+    except LegoptError as e:
+        raise DesignError(f"wrote {out}, but it does not stand yet: {e}; edit its [stance] (height, guess)") from None
+
+    return {"robot": r.name, "out": str(out), "model": str(model_file(r)), "found": list(d.found),
+            "guessed": list(d.guessed), "total_mass_kg": float(total_mass(r.build(p))),
+            "file_mass_kg": file_mass(model_file(r)), "stance_height_m": r.nominal_height,
+            "stance_residual": rep.residual, "params": dict(zip((q.name for q in r.parameters), map(float, p)))}
 
 
 def export(args, outputs: Outputs) -> dict:

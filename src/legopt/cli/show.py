@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 
 def _num(v, fmt: str, missing: str = "-") -> str:
     return missing if v is None else format(v, fmt)
@@ -32,6 +34,17 @@ def info(d: dict):
     for t in d["tasks"]:
         print(f"    {t['name']:14s} {t['gait']:5s} height {t['height_m']:.2f} m, speed {t['speed_m_s']:.2f} m/s, "
               f"weight {t['weight']:.2f}")
+
+
+def robot(d: dict):
+    own = "" if d["file_mass_kg"] is None else f" (the file's inertials: {d['file_mass_kg']:.6g} kg)"
+    print(f"wrote {d['out']}: robot {d['robot']} from {Path(d['model']).name}, {d['total_mass_kg']:.6g} kg{own}, "
+          f"stands at {d['stance_height_m']:g} m")
+    for line in d["found"]:
+        print(f"  found:   {line}")
+    for line in d["guessed"]:
+        print(f"  guessed: {line}")
+    print("  parameters: " + ", ".join(f"{k} = {v:.4g} m" for k, v in d["params"].items()))
 
 
 def export(d: dict):

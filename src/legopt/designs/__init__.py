@@ -5,6 +5,7 @@ from pathlib import Path
 
 from ..errors import DesignError
 from .base import Design, Parameter, Robot, load_design, read_design_file, with_parameters
+from .draft import draft
 from .imported import file_mass
 from .robot_file import load_robot_file
 from .dog_v2 import DOG_V2, DOG_V2_FEMUR
@@ -56,4 +57,4 @@ def _robot_file(path: Path, mtime_ns: int) -> Robot:
 
 
 __all__ = ["ROBOTS", "DEFAULT_ROBOT", "BASELINE_ROBOT", "Design", "Parameter", "Robot", "get_robot", "load_design",
-           "read_design_file", "robot_key", "from_key", "with_parameters", "model_file", "file_mass"]
+           "read_design_file", "robot_key", "from_key", "with_parameters", "model_file", "file_mass", "draft"]
