@@ -1,0 +1,69 @@
+"""The robot zoo (issue 27, item 5): every quadruped URDF of example-robot-data, its robot file drafted
+by `legopt robot init` with no hand edits (robots/zoo/, made by scripts/zoo.py --draft), run through the
+commands on a reduced horizon: the file is what `robot init` writes today, the mass is the URDF's
+<inertial>s summed here from the XML, Table I's four tasks track in our simulator and do not fall in
+MuJoCo, and the exact gradient equals central finite differences. The full horizons are
+scripts/zoo.py's (docs/results/zoo.json, docs/robots.md)."""
+
+from __future__ import annotations
+
+import json
+import tomllib
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from legopt.cli import main
+from legopt.designs.robot_file import model_of
+from legopt.sim import tasks as tk
+
+ZOO = sorted((Path(__file__).resolve().parents[1] / "robots" / "zoo").glob("*.toml"))
+STEPS = "120"  # past the settle (0.5 s), into the trot's first strides
+GRAD_STEPS = "24"  # the gradient's horizon (FD needs 2 rollouts per parameter)
+
+
+def _json(capsys):
+    return json.loads(capsys.readouterr().out)
+
+
+def _urdf_mass(path) -> float:
+    return sum(float(m.get("value")) for m in ET.parse(path).getroot().findall("link/inertial/mass"))
+
+
+def _draft_again(robot, tmp_path, capsys) -> dict:
+    """`robot init` of the robot's model (a pip package's file: the same text anywhere): the committed
+    text, so no hand edits; its JSON."""
+    model = tomllib.loads(robot.read_text())["model"]
+    assert main(["robot", "init", model, "--out", str(tmp_path / robot.name), "--json"]) == 0
+    assert (tmp_path / robot.name).read_text() == robot.read_text()
+    return _json(capsys)
+
+
+@pytest.mark.parametrize("robot", ZOO, ids=[f.stem for f in ZOO])
+def test_zoo_robot_drafted_tracks_in_both_engines(robot, tmp_path, capsys):
+    d = _draft_again(robot, tmp_path, capsys)
+    robot = tmp_path / robot.name  # the same file, and the robot the init loaded (its compilations reused)
+    urdf = _urdf_mass(model_of(robot))
+    assert abs(d["total_mass_kg"] - urdf) <= 1e-9 * urdf and d["stance_residual"] < 1e-9
+
+    assert main(["evaluate", "--robot", str(robot), "--steps", STEPS, "--json"]) == 0
+    ours = _json(capsys)
+    assert ours["status"] == "tracked" and set(ours["tasks"]) == set(tk.TASKS)  # Table I's four
+    assert all(v > 0 for v in ours["weighted"].values())
+    assert main(["validate", "--robot", str(robot), "--task", "all", "--steps", STEPS, "--json"]) == 0
+    mj = _json(capsys)
+    assert mj["status"] == "tracked" and set(mj["tasks"]) == set(tk.TASKS)
+    assert not any(t["fell"] for t in mj["tasks"].values())
+
+
+@pytest.mark.slow  # CI's reduced form: the imported Go2's length gradient (tests/test_imported.py)
+@pytest.mark.parametrize("robot", ZOO, ids=[f.stem for f in ZOO])
+def test_zoo_gradient_equals_finite_differences(robot, capsys):
+    grads = {}
+    for mode in ("reverse", "fd"):
+        assert main(["gradient", "--robot", str(robot), "--steps", GRAD_STEPS, "--mode", mode, "--json"]) == 0
+        grads[mode] = np.array(list(_json(capsys)["gradient"].values()))
+    scale = np.abs(grads["reverse"]).max()
+    assert scale > 0 and np.abs(grads["reverse"] - grads["fd"]).max() <= 1e-4 * scale
