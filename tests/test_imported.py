@@ -90,6 +90,7 @@ def _positions(robot, p, site_order=None):
     return np.asarray(joint_positions(g)), sites, np.asarray(g.mass), np.asarray(g.com), np.asarray(g.inertia)
 
 
+@pytest.mark.slow  # CI's reduced form: Dog V3's round trip below (the same export and import, and its loops)
 def test_dog_v2_round_trip(tmp_path):
     builtin, imported = _imported(tmp_path, "dog-v2", get_robot("dog-v2").defaults(), V2_FILE)
     assert imported.names == ("p1",) and imported.defaults()[0] == pytest.approx(0.28, abs=1e-15)
@@ -158,7 +159,8 @@ def _check_tracking(res, task_names):
             assert tr["stride_speed_error_max_m_s"] <= tr["stride_speed_tolerance_m_s"], task
 
 
-@pytest.mark.parametrize("path", [GO2, SOLO], ids=["go2", "solo12"])
+# (Solo-12's URDF trots in CI in tests/test_zoo.py, drafted by robot init; its hand-written file here: slow)
+@pytest.mark.parametrize("path", [GO2, pytest.param(SOLO, marks=pytest.mark.slow)], ids=["go2", "solo12"])
 def test_stands_and_trots_short(path):
     robot = get_robot(path)
     res = evaluate(robot, robot.defaults(), steps=150)

@@ -2,8 +2,8 @@
 by `legopt robot init` with no hand edits (robots/zoo/, made by scripts/zoo.py --draft), run through the
 commands on a reduced horizon: the file is what `robot init` writes today, the mass is the URDF's
 <inertial>s summed here from the XML, Table I's four tasks track in our simulator and do not fall in
-MuJoCo, and the exact gradient equals central finite differences. The full horizons are
-scripts/zoo.py's (docs/results/zoo.json, docs/robots.md)."""
+MuJoCo (four of them in CI, the other five in the slow tier), and the exact gradient equals central finite
+differences (slow tier). The full horizons are scripts/zoo.py's (docs/results/zoo.json, docs/robots.md)."""
 
 from __future__ import annotations
 
@@ -42,12 +42,21 @@ def _draft_again(robot, tmp_path, capsys) -> dict:
 
 
 @pytest.mark.parametrize("robot", ZOO, ids=[f.stem for f in ZOO])
-def test_zoo_robot_drafted_tracks_in_both_engines(robot, tmp_path, capsys):
+def test_zoo_robot_drafted_with_the_urdfs_mass(robot, tmp_path, capsys):
     d = _draft_again(robot, tmp_path, capsys)
-    robot = tmp_path / robot.name  # the same file, and the robot the init loaded (its compilations reused)
     urdf = _urdf_mass(model_of(robot))
     assert abs(d["total_mass_kg"] - urdf) <= 1e-9 * urdf and d["stance_residual"] < 1e-9
 
+
+# In CI, one robot for each way a draft differs (a1: the plain case; anymal_c: feet off their frames, a
+# balanced inertia; hyq: HAA axes about -x, knees set by the joint ranges; solo12: mesh feet, a guessed
+# radius); the others in the slow tier, and all nine over 508 steps in scripts/zoo.py.
+CI = {"a1", "anymal_c", "hyq", "solo12"}
+
+
+@pytest.mark.parametrize("robot", [f if f.stem in CI else pytest.param(f, marks=pytest.mark.slow) for f in ZOO],
+                         ids=[f.stem for f in ZOO])
+def test_zoo_robot_tracks_in_both_engines(robot, capsys):
     assert main(["evaluate", "--robot", str(robot), "--steps", STEPS, "--json"]) == 0
     ours = _json(capsys)
     assert ours["status"] == "tracked" and set(ours["tasks"]) == set(tk.TASKS)  # Table I's four
@@ -67,3 +76,4 @@ def test_zoo_gradient_equals_finite_differences(robot, capsys):
         grads[mode] = np.array(list(_json(capsys)["gradient"].values()))
     scale = np.abs(grads["reverse"]).max()
     assert scale > 0 and np.abs(grads["reverse"] - grads["fd"]).max() <= 1e-4 * scale
+
