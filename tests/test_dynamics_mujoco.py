@@ -1,4 +1,4 @@
-"""Our JAX dynamics against MuJoCo's C engine on the exported MJCF (the guarantee of DESIGN.md)."""
+"""Our JAX dynamics against MuJoCo's C engine on the exported MJCF (the guarantee of docs/design.md)."""
 
 import jax
 import jax.numpy as jnp

@@ -1,4 +1,4 @@
-"""Performance measures of a rollout (paper §V-B, eq. 14–16), as time means (DESIGN.md).
+"""Performance measures of a rollout (paper §V-B, eq. 14–16), as time means (docs/design.md).
 
 With π_k = u_k ∘ Sᵀτ_k the power tuple (only actuated joints contribute), over k = 1…N−1:
 

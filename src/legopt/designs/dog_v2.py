@@ -1,4 +1,4 @@
-"""Dog V2: four two-link legs (paper §VI-A, Fig. 4 left; DESIGN.md).
+"""Dog V2: four two-link legs (paper §VI-A, Fig. 4 left; docs/design.md).
 
 One design parameter, the hind femur length p1 (the paper optimizes the hind legs);
 the shank is L0 − p1 and the front legs keep 0.28 / 0.28 m. Two mass variants:

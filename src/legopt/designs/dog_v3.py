@@ -1,5 +1,5 @@
 """Dog V3: two-link front legs (as Dog V2 baseline) and three-segment hind legs driven
-through two planar closed chains (paper §VI-B, Fig. 4 right; DESIGN.md).
+through two planar closed chains (paper §VI-B, Fig. 4 right; docs/design.md).
 
 Hind leg, in its sagittal plane (H = hip at the origin):
 
@@ -63,7 +63,7 @@ NAMES = tuple(p.name for p in PARAMETERS)
 MIN_FOOT = 0.02  # shortest admissible foot segment f = L0 − a3 − b2
 PARALLELOGRAM_TOL = 1e-5  # opposite links equal to 0.01 mm (a machining tolerance): a parallelogram
 
-# Initial designs of Table II (mm, rad), DESIGN.md.
+# Initial designs of Table II (mm, rad), docs/design.md.
 _TABLE = {
     "V3-SMAV+": (60, 0, 200, 60, 200, 0.0, 50, 160, 50, 160),
     "V3-PQ+": (60, 0, 200, 60, 200, 0.0, 50, 160, 50, 160),

@@ -1,5 +1,5 @@
 """A robot's kinematic tree read from an MJCF or URDF model through MuJoCo's compiler, in
-legopt's conventions (DESIGN.md: MuJoCo's compiler is the one loader of both formats).
+legopt's conventions (docs/design.md: MuJoCo's compiler is the one loader of both formats).
 
 Before compiling, mesh geoms and mesh assets are dropped (dynamics needs the inertials only;
 a missing mesh file is then no error, only a warning), static bodies are kept apart

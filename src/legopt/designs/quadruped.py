@@ -1,4 +1,4 @@
-"""The dog body shared by Dog V2 and Dog V3 (DESIGN.md "Robots"), and leg-building blocks.
+"""The dog body shared by Dog V2 and Dog V3 (docs/design.md, "Robots"), and leg-building blocks.
 
 Frame: x forward, y left, z up. Body: 0.70 × 0.26 × 0.14 m box, 12 kg. Hips at
 (±0.30, ±0.10, 0). Each leg starts with a hip ab/ad (HAA) hinge about x; its links then
@@ -62,7 +62,7 @@ def point_mass(mass, pos):
 
 
 def haa_body(leg: str) -> BodyGeom:
-    """The hip ab/ad link: massless in DESIGN.md; MuJoCo needs a negligible inertial."""
+    """The hip ab/ad link: massless in docs/design.md; MuJoCo needs a negligible inertial."""
     return BodyGeom(hip_polar(leg), TINY_MASS, jnp.zeros(3), TINY_INERTIA * jnp.eye(3))
 
 

@@ -31,7 +31,7 @@ import jax.numpy as jnp
 PITCH_AXIS = (0.0, -1.0, 0.0)
 ROLL_AXIS = (1.0, 0.0, 0.0)
 
-# MuJoCo refuses massless moving bodies; the hip (HAA) links of DESIGN.md carry no mass,
+# MuJoCo refuses massless moving bodies; the hip (HAA) links of docs/design.md carry no mass,
 # so they get this negligible inertial in our model and in the MJCF alike.
 TINY_MASS = 1e-6
 TINY_INERTIA = 1e-9
