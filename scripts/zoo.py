@@ -18,10 +18,11 @@ import json
 import subprocess
 import sys
 import time
-import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import numpy as np
+
+from legopt.designs import file_mass  # the URDF's <inertial>s summed from its XML, not through MuJoCo
 
 ROOT = Path(__file__).resolve().parents[1]
 ZOO_DIR = ROOT / "robots" / "zoo"
@@ -57,11 +58,6 @@ def legopt(*argv, json_out=True):
     return p.returncode, out, p.stderr.strip()
 
 
-def urdf_mass(path) -> float:
-    """The URDF's <inertial> masses summed from its XML (not through MuJoCo)."""
-    return sum(float(m.get("value")) for m in ET.parse(path).getroot().findall("link/inertial/mass"))
-
-
 def ad_vs_fd(robot: str, steps: int) -> dict:
     out = {}
     for mode in ("reverse", "fd"):
@@ -94,7 +90,7 @@ def study(name: str, model: str, steps: int, grad_steps: int, draft: bool) -> di
     code, info, err = legopt("info", "--robot", str(f))
     if code != 0:
         return {**row, "error": err}
-    row.update(mass_kg=info["total_mass_kg"], urdf_mass_kg=urdf_mass(d["model"]),
+    row.update(mass_kg=info["total_mass_kg"], urdf_mass_kg=file_mass(d["model"]),
                torque_limits_Nm=sorted(set(info["torque_limits_Nm"].values())), foot_radius_m=info["foot_radius_m"],
                params=info["params"])
     row["mass_rel_err"] = abs(row["mass_kg"] - row["urdf_mass_kg"]) / row["urdf_mass_kg"]

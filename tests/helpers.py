@@ -97,3 +97,10 @@ def refused(argv, tmp_path, capsys, names=None, started=False):
         assert name in lines[0], (argv, lines[0])
     assert _files(tmp_path) == before, (argv, "left files behind")
     return lines[0]
+
+
+def urdf_mass(path) -> float:
+    """A URDF's <inertial> masses summed from its XML (not through MuJoCo): what a robot's mass must be."""
+    import xml.etree.ElementTree as ET
+
+    return sum(float(m.get("value")) for m in ET.parse(path).getroot().findall("link/inertial/mass"))

@@ -11,6 +11,8 @@ from legopt.cli import NOT_TRACKED, main
 from legopt.designs import get_robot
 from legopt.sim import tasks as tk
 
+from helpers import urdf_mass
+
 GO2 = str(Path(__file__).resolve().parents[1] / "robots" / "go2.toml")
 STEPS = "120"  # past the settle (0.5 s) where a fall counts, and past step 82, where the Go2 at Dog V2's size diverged
 
@@ -71,13 +73,6 @@ def _robot_file(tmp_path, urdf, extra=""):
     return str(f)
 
 
-def _urdf_mass(urdf) -> float:
-    """The file's inertials summed from its XML (not through MuJoCo)."""
-    import xml.etree.ElementTree as ET
-
-    return sum(float(m.get("value")) for m in ET.parse(urdf).getroot().iter("mass"))
-
-
 def test_a_link_without_inertial_is_massless(tmp_path, capsys):
     """MuJoCo's URDF default gives such a link the mass of its collision geoms; legopt keeps the file's."""
     import xml.etree.ElementTree as ET
@@ -91,14 +86,14 @@ def test_a_link_without_inertial_is_massless(tmp_path, capsys):
     robot = _robot_file(tmp_path, urdf)
     assert main(["info", "--robot", robot, "--json"]) == 0
     d = _json(capsys)
-    assert abs(d["total_mass_kg"] - _urdf_mass(urdf)) <= 1e-9 * _urdf_mass(urdf)
+    assert abs(d["total_mass_kg"] - urdf_mass(urdf)) <= 1e-9 * urdf_mass(urdf)
     assert abs(d["file_mass_kg"] - d["total_mass_kg"]) <= 1e-9 * d["total_mass_kg"]
     thigh = d["body_masses_kg"]
     assert abs(thigh["FR_thigh"] - thigh["FL_thigh"] - 0.089) < 1e-12  # the rotor's mass, absent on the left
     extra = tmp_path / "geoms"
     extra.mkdir()
     assert main(["info", "--robot", _robot_file(extra, urdf, "inertia_from_geoms = true\n"), "--json"]) == 0
-    assert _json(capsys)["total_mass_kg"] > _urdf_mass(urdf) + 0.1  # the box's 0.32 L of MuJoCo's 1000 kg/m³
+    assert _json(capsys)["total_mass_kg"] > urdf_mass(urdf) + 0.1  # the box's 0.32 L of MuJoCo's 1000 kg/m³
 
 
 def test_an_inertia_mujoco_refuses_names_the_key_that_fixes_it(tmp_path, capsys):

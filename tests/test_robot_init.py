@@ -5,7 +5,6 @@ quadruped refused in one line; and the robot-file keys it relies on ([feet] offs
 from __future__ import annotations
 
 import json
-import xml.etree.ElementTree as ET
 
 import numpy as np
 import pytest
@@ -13,7 +12,7 @@ import pytest
 from legopt.cli import main
 from legopt.designs.robot_file import load_robot_file, model_of
 
-from helpers import refused
+from helpers import refused, urdf_mass
 
 R = "example-robot-data:robots/"
 GO2 = R + "go2_description/urdf/go2.urdf"
@@ -26,17 +25,13 @@ def _init(capsys, model, out, *extra):
     return json.loads(capsys.readouterr().out)
 
 
-def _urdf_mass(path) -> float:
-    return sum(float(m.get("value")) for m in ET.parse(path).getroot().findall("link/inertial/mass"))
-
-
 def test_go2_drafted_stands_with_the_files_mass(tmp_path, capsys):
     d = _init(capsys, GO2, tmp_path / "go2.toml")
     robot = load_robot_file(tmp_path / "go2.toml")
     assert robot.topology.site_names[robot.topology.feet[0]] == "FL_foot" and robot.topology.legs == ("FL", "FR", "HL", "HR")
     assert [p.name for p in robot.parameters] == ["thigh_front", "calf_front", "thigh_hind", "calf_hind"]
     assert np.allclose(robot.defaults(), 0.213, atol=5e-4)  # the Go2's 0.213 m thigh and calf
-    urdf = _urdf_mass(model_of(tmp_path / "go2.toml"))
+    urdf = urdf_mass(model_of(tmp_path / "go2.toml"))
     assert abs(d["total_mass_kg"] - urdf) <= 1e-9 * urdf and d["stance_residual"] < 1e-9
     assert any("torque limits 23.7, 45.43" in line for line in d["found"])  # the URDF's efforts
     assert any(line.startswith("[feet] radius") for line in d["guessed"])  # its feet are meshes: a guess, said
@@ -55,7 +50,7 @@ def test_a_foot_sphere_off_its_frame_and_a_placeholder_inertia(tmp_path, capsys)
     assert "balance_inertia = true" in text and "offset = [0, 0, 0.0225]" in text and "radius = 0.03\n" in text
     assert any("hatch" in line for line in d["guessed"])
     robot = load_robot_file(tmp_path / "anymal_c.toml")
-    urdf = _urdf_mass(model_of(tmp_path / "anymal_c.toml"))
+    urdf = urdf_mass(model_of(tmp_path / "anymal_c.toml"))
     assert abs(d["total_mass_kg"] - urdf) <= 1e-9 * urdf
     # the foot point is the sphere's centre: 22.5 mm above where the file's LF_FOOT frame is
     plain = tmp_path / "plain.toml"
@@ -113,7 +108,7 @@ def test_a_non_positive_definite_inertia_names_its_links_and_the_key(tmp_path):
     with pytest.warns(UserWarning, match="products of inertia of base_link"):
         tree = read_model(model_of_spec(HYQ, tmp_path), balance_inertia=True)
     path = model_of_spec(HYQ, tmp_path)
-    assert abs(tree.mass.sum() - _urdf_mass(path)) <= 1e-9 * _urdf_mass(path)
+    assert abs(tree.mass.sum() - urdf_mass(path)) <= 1e-9 * urdf_mass(path)
 
 
 def model_of_spec(spec, tmp_path):

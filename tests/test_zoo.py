@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import json
 import tomllib
-import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import numpy as np
@@ -19,6 +18,8 @@ from legopt.cli import main
 from legopt.designs.robot_file import model_of
 from legopt.sim import tasks as tk
 
+from helpers import urdf_mass
+
 ZOO = sorted((Path(__file__).resolve().parents[1] / "robots" / "zoo").glob("*.toml"))
 STEPS = "120"  # past the settle (0.5 s), into the trot's first strides
 GRAD_STEPS = "24"  # the gradient's horizon (FD needs 2 rollouts per parameter)
@@ -26,10 +27,6 @@ GRAD_STEPS = "24"  # the gradient's horizon (FD needs 2 rollouts per parameter)
 
 def _json(capsys):
     return json.loads(capsys.readouterr().out)
-
-
-def _urdf_mass(path) -> float:
-    return sum(float(m.get("value")) for m in ET.parse(path).getroot().findall("link/inertial/mass"))
 
 
 def _draft_again(robot, tmp_path, capsys) -> dict:
@@ -44,7 +41,7 @@ def _draft_again(robot, tmp_path, capsys) -> dict:
 @pytest.mark.parametrize("robot", ZOO, ids=[f.stem for f in ZOO])
 def test_zoo_robot_drafted_with_the_urdfs_mass(robot, tmp_path, capsys):
     d = _draft_again(robot, tmp_path, capsys)
-    urdf = _urdf_mass(model_of(robot))
+    urdf = urdf_mass(model_of(robot))
     assert abs(d["total_mass_kg"] - urdf) <= 1e-9 * urdf and d["stance_residual"] < 1e-9
 
 

@@ -123,7 +123,7 @@ def robot(args, outputs: Outputs) -> dict:
     out = outputs.file(args.out or Path("robots") / f"{stem}.toml", "--out")
     if out.exists() and not args.force:
         raise DesignError(f"--out {out} exists; give --force to replace it")
-    d = draft(args.model, out, args.name or (None if args.out else stem))
+    d = draft(args.model, out, args.name)  # (named after --out's stem by default)
     write_text(out, d.text)
     try:
         r = get_robot(str(out))  # (the registry's: the commands after it in this process reuse its compilations)

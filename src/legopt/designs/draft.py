@@ -31,6 +31,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import DesignError
+from ..model.spatial import rot_axis
 from .imported import ModelTree, ModelWarning, read_model
 from .robot_file import DEFAULT_LEGS, model_path
 
@@ -53,14 +54,6 @@ class Draft:
     text: str  # the robot file
     found: tuple[str, ...]
     guessed: tuple[str, ...]
-
-
-def _rot(axis, angle):
-    """Rotation matrices (…, 3, 3) about a unit axis by angles (…)."""
-    a = np.asarray(axis, dtype=float)
-    K = np.array([[0, -a[2], a[1]], [a[2], 0, -a[0]], [-a[1], a[0], 0]])
-    c, s = np.cos(angle)[..., None, None], np.sin(angle)[..., None, None]
-    return np.eye(3) + s * K + (1 - c) * (K @ K)
 
 
 def _chains(tree: ModelTree, path) -> list[tuple[int, ...]]:
@@ -142,9 +135,9 @@ def _stance_guess(tree: ModelTree, chain, foot, offset, depth, back_first: bool)
     a, b = np.meshgrid(grid, grid, indexing="ij")
     # joint origins at q = 0 in the hip's (world-aligned) frame: hip pitch joint, knee, foot
     p_hfe = sum((tree.placement[i] for i in chain[1:-1]), np.zeros(3))
-    R1 = _rot(tree.axes[hfe], a)
+    R1 = np.asarray(rot_axis(np.asarray(tree.axes[hfe]), a))
     knee = p_hfe + R1 @ tree.placement[kfe]
-    foot_p = knee + R1 @ _rot(tree.axes[kfe], b) @ (tree.site_pos[foot] + offset)
+    foot_p = knee + R1 @ np.asarray(rot_axis(np.asarray(tree.axes[kfe]), b)) @ (tree.site_pos[foot] + offset)
     res = np.hypot(foot_p[..., 0], foot_p[..., 2] + depth)
     ok = res < 0.02 * depth
     for body, q in ((hfe, a), (kfe, b)):

@@ -72,9 +72,8 @@ class ModelTree:
     site_names: tuple[str, ...]
     site_bodies: tuple[int, ...]
     site_pos: np.ndarray  # (ns, 3) in the body's frame
-    sphere_radius: dict  # site name → radius of a sphere geom centred there (a foot)
     spheres: tuple  # every sphere geom of the robot: (body, centre in its frame, radius, the site at its MuJoCo
-                    # body's origin or None) — where a foot's sphere sits off its frame (ANYmal's)
+                    # body's origin or None): a foot's, centred on its site or off it (ANYmal's)
     loops: tuple[tuple[str, int, int], ...]  # (name, site_a, site_b)
     guides: tuple[Guide, ...]
     base_size: tuple[float, float, float]
@@ -334,14 +333,11 @@ def read_model(path, balance_inertia: bool = False, inertia_from_geoms: bool = F
         limits[name] = bound
     actuated = (False, *(name in limits for name in joints))
 
-    spheres, all_spheres = {}, []
+    spheres = []
     for g in range(m.ngeom):
         if m.geom_type[g] == mujoco.mjtGeom.mjGEOM_SPHERE and owner.get(m.geom_bodyid[g]) is not None:
             at = d.geom_xpos[g] - origin[owner[m.geom_bodyid[g]]]
-            all_spheres.append((owner[m.geom_bodyid[g]], at, float(m.geom_size[g, 0]), origin_site.get(m.geom_bodyid[g])))
-            for s, (b, p) in enumerate(zip(site_bodies, site_pos)):
-                if b == owner[m.geom_bodyid[g]] and np.linalg.norm(p - at) < 1e-9:
-                    spheres.setdefault(site_names[s], float(m.geom_size[g, 0]))
+            spheres.append((owner[m.geom_bodyid[g]], at, float(m.geom_size[g, 0]), origin_site.get(m.geom_bodyid[g])))
     boxes = [g for g in range(m.ngeom) if m.geom_bodyid[g] == root and m.geom_type[g] == mujoco.mjtGeom.mjGEOM_BOX]
     if boxes:
         base_size = tuple(float(2 * v) for v in m.geom_size[boxes[0]])
@@ -361,6 +357,6 @@ def read_model(path, balance_inertia: bool = False, inertia_from_geoms: bool = F
         attached=attached, rotation={m.body(b).name: d.xmat[b].reshape(3, 3).copy() for b in range(root, m.nbody)},
         links=links, path=path,
         site_names=tuple(site_names), site_bodies=tuple(site_bodies),
-        site_pos=site_pos, sphere_radius=spheres, spheres=tuple(all_spheres), loops=tuple(loops), guides=tuple(guides), base_size=base_size,
+        site_pos=site_pos, spheres=tuple(spheres), loops=tuple(loops), guides=tuple(guides), base_size=base_size,
         home=home,
     )
