@@ -28,7 +28,7 @@ import jax  # noqa: E402
 
 import legopt  # noqa: E402,F401
 from legopt.designs import get_robot  # noqa: E402
-from legopt.optimize.objective import ObjectiveSpec, make_objective  # noqa: E402
+from legopt.optimize.objective import ObjectiveSpec, spec_objective  # noqa: E402
 from legopt.optimize.split import DesignPool  # noqa: E402
 
 
@@ -84,7 +84,7 @@ def main():
     args = ap.parse_args()
     robot = get_robot("dog-v3")
     spec = ObjectiveSpec(metric="smav", steps=args.steps)
-    obj = make_objective(robot, spec, robot.defaults())
+    obj = spec_objective(robot, spec, robot.defaults())
     sizes = [int(s) for s in args.sizes.split(",")]
     workers = [int(w) for w in args.workers.split(",") if w]
     per_worker = [int(b) for b in args.per_worker.split(",")]

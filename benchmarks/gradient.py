@@ -20,10 +20,11 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
-from legopt.control.qp import solve_qp
+from legopt import metrics as mt
+from legopt.control.qp import QP, solve_qp
 from legopt.control.wbc import WBCConfig
 from legopt.designs import get_robot
-from legopt.optimize.objective import FD_STEP, ObjectiveSpec, design_loss
+from legopt.optimize.objective import FD_STEP, ObjectiveSpec, design_losses
 
 
 def timed(f, *args, repeat=3):
@@ -55,7 +56,8 @@ def main():
     p = jnp.asarray(robot.vector(robot.presets[args.preset]))
     guess = jnp.asarray(robot.initial_guess(np.asarray(p)))
     spec = ObjectiveSpec(metric="smav", steps=args.steps)
-    f = lambda x: design_loss(robot, spec, x, guess)[0]  # noqa: E731
+    problem, barrier, which = spec.problem(robot), spec.condition_barrier, list(mt.METRICS).index(spec.metric)
+    f = lambda x: design_losses(problem, barrier, x, guess)[0][which]  # noqa: E731
 
     modes = {"value": f, "forward": lambda x: jax.jacfwd(f)(x), "reverse": jax.grad(f)}
     res = {"machine": {"cpu": platform.processor() or platform.machine(), "cores": os.cpu_count(),
@@ -107,7 +109,7 @@ def main():
     qp = (Q, jnp.asarray(rng.normal(size=(B, n))), jnp.asarray(rng.normal(size=(B, m, n))),
           jnp.asarray(rng.normal(size=(B, m))), jnp.asarray(rng.normal(size=(B, k, n))),
           jnp.asarray(rng.uniform(1, 2, size=(B, k))))
-    solve = jax.jit(jax.vmap(lambda *a: solve_qp(*a, iterations=wbc.qp_iterations, kappa=wbc.qp_kappa).z))
+    solve = jax.jit(jax.vmap(lambda *a: solve_qp(QP(*a), iterations=wbc.qp_iterations, kappa=wbc.qp_kappa).z))
     jax.block_until_ready(solve(*qp))
     res["qp_solve_ms"] = timed(solve, *qp, repeat=5) / B * 1e3
     res["rollout_step_ms"] = res["forward_rollout_s"] / (4 * args.steps) * 1e3

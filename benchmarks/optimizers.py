@@ -42,7 +42,7 @@ import legopt  # noqa: E402,F401
 from legopt.optimize import run  # noqa: E402
 from legopt.optimize.config import Options  # noqa: E402
 from legopt.optimize.journal import rejection  # noqa: E402
-from legopt.optimize.objective import make_objective  # noqa: E402
+from legopt.optimize.objective import spec_objective  # noqa: E402
 from legopt.optimize.run_file import resolve  # noqa: E402
 from legopt.optimize.split import DesignPool, SplitObjective  # noqa: E402
 from legopt.optimize.run import OptimizationError  # noqa: E402
@@ -108,7 +108,7 @@ def _trace(records, per_eval):
 def lbfgs(name, entries, mode, budget, workers=1):
     """workers > 1: each exact-gradient evaluation's tasks split over worker processes (--task-workers)."""
     cfg = resolve({**entries, "options": {"mode": mode, "max_iter": 1000}})
-    obj = make_objective(cfg.robot, cfg.spec, cfg.p0, cfg.fixed)
+    obj = spec_objective(cfg.robot, cfg.spec, cfg.p0, cfg.fixed)
     if workers > 1 and mode == "reverse":
         obj = SplitObjective(obj, workers)
     x0 = cfg.p0[[cfg.robot.names.index(n) for n in obj.free]]
@@ -136,7 +136,7 @@ def cmaes(entries, budget, seed=1, sigma=0.1, keep=True, workers=1):
     """(trace, best design's full parameters); keep: note the best design in BEST (to validate it);
     workers > 1: each generation on a DesignPool of that many processes."""
     cfg = resolve(entries)
-    obj = make_objective(cfg.robot, cfg.spec, cfg.p0, cfg.fixed)
+    obj = spec_objective(cfg.robot, cfg.spec, cfg.p0, cfg.fixed)
     if workers == 1:
         return _cmaes(cfg, obj, obj, budget, seed, sigma, keep, entries)
     with DesignPool(obj, workers) as pool:

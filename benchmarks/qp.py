@@ -17,23 +17,27 @@ import jax.numpy as jnp
 import numpy as np
 
 from legopt.control import planner as pl
-from legopt.control.qp import solve_qp
+from legopt.control.qp import QP, solve_qp
+from legopt.control.step import controller
 from legopt.control.wbc import WBCConfig, assemble
 from legopt.designs import get_robot
 from legopt.model import dynamics as dyn
 from legopt.model import spatial as sp
 from legopt.sim import tasks as tk
 from legopt.sim.initial_state import initial_state
+from legopt.sim.problem import problem
 
 
 def controller_qp(robot, p):
     topo, geom = robot.topology, robot.build(p)
     q, u = initial_state(robot, jnp.asarray(p), jnp.asarray(robot.initial_guess(p)))
     D = dyn.dynamics(topo, geom, q, u)
-    base = pl.base_reference(0.9, tk.reference("nominal-trot"), pl.GaitConfig(), q[:3])
+    ref = tk.reference("nominal-trot")
+    base = pl.base_reference(0.9, ref, pl.GaitConfig(), q[:3])
     tg = pl.Targets(base, D.feet_pos + 0.01, jnp.zeros((4, 3)), jnp.zeros((4, 3)), jnp.array([1.0, 0.0, 0.0, 1.0]),
                     jnp.zeros(4))
-    return assemble(topo, geom, WBCConfig(), tk.H, q, u, D, sp.quat_to_rot(q[3:7]), tg)
+    c = controller(problem(robot, "nominal-trot", gait=pl.GaitConfig(), wbc=WBCConfig()), geom, ref, q[:3])
+    return assemble(c, q, u, D, sp.quat_to_rot(q[3:7]), tg)
 
 
 def best_ms(f, *a, repeat=5, n=50):
@@ -59,9 +63,9 @@ def main():
     P = jnp.asarray(np.random.default_rng(0).standard_normal((10, qp.c.shape[0])))
 
     def z_of(t, Q, c, A, b, G, l):  # data as arguments, so XLA cannot fold the factorisations
-        return solve_qp(Q, c + t @ P, A, b, G, l, iterations=cfg.qp_iterations, kappa=cfg.qp_kappa).z
+        return solve_qp(QP(Q, c + t @ P, A, b, G, l), iterations=cfg.qp_iterations, kappa=cfg.qp_kappa).z
 
-    solve = jax.jit(lambda *a: solve_qp(*a, iterations=cfg.qp_iterations, kappa=cfg.qp_kappa))
+    solve = jax.jit(lambda *a: solve_qp(QP(*a), iterations=cfg.qp_iterations, kappa=cfg.qp_kappa))
     sol = solve(*qp)
     out = {
         "date": time.strftime("%Y-%m-%d %H:%M"), "machine": platform.processor() or platform.machine(),

@@ -18,7 +18,7 @@ import jax
 import numpy as np
 
 from legopt.designs import get_robot
-from legopt.optimize.objective import ObjectiveSpec, make_objective
+from legopt.optimize.objective import ObjectiveSpec, spec_objective
 from legopt.sim.tasks import gait_for
 
 
@@ -31,7 +31,7 @@ def main():
     ap.add_argument("--out", default="docs/benchmarks/robots.json")
     args = ap.parse_args()
     robots = {name: get_robot(name) for name in (args.baseline, args.robot)}
-    objs = {name: make_objective(r, ObjectiveSpec(steps=args.steps, gait=gait_for(r)), r.defaults())
+    objs = {name: spec_objective(r, ObjectiveSpec(steps=args.steps, gait=gait_for(r)), r.defaults())
             for name, r in robots.items()}
     compile_s = {}
     for name, obj in objs.items():

@@ -24,7 +24,7 @@ sys.path.insert(0, str(ROOT / "src"))
 
 import legopt  # noqa: E402,F401
 from legopt.designs import get_robot  # noqa: E402
-from legopt.optimize.objective import ObjectiveSpec, make_objective  # noqa: E402
+from legopt.optimize.objective import ObjectiveSpec, spec_objective  # noqa: E402
 from legopt.optimize.split import SplitObjective  # noqa: E402
 
 
@@ -36,7 +36,7 @@ def main():
     args = ap.parse_args()
     robot = get_robot("dog-v3")
     p = robot.vector(robot.presets["paper:V3-PZR"])
-    obj = make_objective(robot, ObjectiveSpec(metric="pzr"), p)
+    obj = spec_objective(robot, ObjectiveSpec(metric="pzr"), p)
     split = SplitObjective(obj, args.workers)
     try:
         t0 = time.perf_counter()

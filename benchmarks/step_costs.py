@@ -25,11 +25,12 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
+from legopt import metrics as mt
 from legopt.control import wbc
 from legopt.designs import get_robot
 from legopt.model import dynamics as dyn
 from legopt.model import loops
-from legopt.optimize.objective import ObjectiveSpec, design_loss
+from legopt.optimize.objective import ObjectiveSpec, design_losses
 
 EPS = 1e-14
 
@@ -44,11 +45,11 @@ def _twice(f, perturb):
     return g
 
 
-# stage: (module, attribute, which argument to perturb)
+# stage: (module, attribute, which argument to perturb[, which of its fields])
 STAGES = {
-    "qp_solve": (wbc, "solve_qp", 1),  # (Q, c, …): perturb c
+    "qp_solve": (wbc, "solve_qp", 0, "c"),  # (QP(Q, c, …), …): perturb c
     "dynamics": (dyn, "dynamics", 2),  # (topo, geom, q, u): perturb q
-    "assembly": (wbc, "assemble", 5),  # (topo, geom, cfg, h, q, u, …): perturb u
+    "assembly": (wbc, "assemble", 2),  # (controller, q, u, …): perturb u
     "loop_projection": (loops, "project", 2),  # (topo, geom, q)
 }
 
@@ -58,11 +59,13 @@ def doubled(stage):
     if stage is None:
         yield
         return
-    module, name, i = STAGES[stage]
+    module, name, i, *field = STAGES[stage]
     orig = getattr(module, name)
 
     def perturb(args):
-        return (*args[:i], args[i] * (1 + EPS), *args[i + 1:])
+        a = args[i]
+        a = a._replace(**{field[0]: getattr(a, field[0]) * (1 + EPS)}) if field else a * (1 + EPS)
+        return (*args[:i], a, *args[i + 1:])
 
     setattr(module, name, _twice(orig, perturb))
     try:
@@ -83,10 +86,11 @@ def main():
     p = jnp.asarray(robot.vector(robot.presets[args.preset]))
     guess = jnp.asarray(robot.initial_guess(np.asarray(p)))
     spec = ObjectiveSpec(metric="smav", steps=args.steps)
+    problem, barrier, which = spec.problem(robot), spec.condition_barrier, list(mt.METRICS).index(spec.metric)
     compiled = {}
     for stage in (None, *STAGES):
         with doubled(stage):
-            f = lambda x: design_loss(robot, spec, x, guess)[0]  # noqa: E731
+            f = lambda x: design_losses(problem, barrier, x, guess)[0][which]  # noqa: E731
             compiled[(stage, "value")] = jax.jit(f).lower(p).compile()
             compiled[(stage, "gradient")] = jax.jit(jax.value_and_grad(f)).lower(p).compile()
     times = {k: [] for k in compiled}

@@ -24,6 +24,7 @@ from scipy.optimize import minimize
 from scipy.stats import qmc
 
 import legopt  # noqa: F401
+from legopt import metrics as mt
 from legopt.designs import get_robot
 from legopt.files import strict
 from legopt.optimize.objective import ObjectiveSpec, design_losses
@@ -51,11 +52,13 @@ def main():
     n = len(base.names)
     guess = jnp.asarray(base.initial_guess(p0[:n]))
     lo, hi = robot.bounds()
+    prob, barrier = spec.problem(robot), spec.condition_barrier
+    paper = jnp.array([list(mt.METRICS).index(k) for k in mt.PAPER])  # (the stand has no cost of transport)
 
     @jax.jit
     def metrics(x):
-        losses, _ = design_losses(robot, spec, jnp.concatenate([jnp.asarray(p0[:n]), x]), guess)
-        return losses * jnp.array([1.0, -1.0, 1.0])  # SMAV, PQ, PZR
+        losses, _ = design_losses(prob, barrier, jnp.concatenate([jnp.asarray(p0[:n]), x]), guess)
+        return losses[paper] * jnp.array([1.0, -1.0, 1.0])  # SMAV, PQ, PZR
 
     target = jnp.array([PAPER["smav"], PAPER["pq"], PAPER["pzr"]])
 
@@ -106,7 +109,7 @@ def main():
         p = np.concatenate([p0[:n], x])
         per_task, falls = {}, {}
         for task in tk.DEFAULT:
-            r = validate(robot, p, task)
+            r = validate(prob, p, task)
             per_task[task] = r.metrics
             if r.fell:
                 falls[task] = r.cause

@@ -21,11 +21,11 @@ import numpy as np
 
 from legopt.model import loops
 from legopt.optimize.config import load_config
-from legopt.optimize.objective import make_objective
+from legopt.optimize.objective import spec_objective
 from legopt.optimize.store import RunStore
+from legopt.sim.problem import problem
 from legopt.sim.rollout import simulate
 from legopt.sim.tasks import H as DT
-from legopt.sim.tasks import reference
 
 
 def main():
@@ -46,7 +46,7 @@ def main():
     print(f"evaluation {args.evaluation}: {evals[args.evaluation]['status']} {evals[args.evaluation].get('reason', '')}")
 
     # 1. smoothness along the projected steepest descent
-    obj = make_objective(robot, spec, pa)
+    obj = spec_objective(robot, spec, pa)
     lo, hi = robot.bounds()
     v0, _, g = obj.value_and_grad(pa)
     gz = g * (hi - lo)
@@ -61,7 +61,8 @@ def main():
         print(f"  step {h:7.0e}: L = {v:.9f}, secant / adjoint slope = {(v - v0) / h / slope:.6f}")
 
     # 2. bisection of the failure on the segment
-    sim = jax.jit(lambda p, g: simulate(robot, p, g, reference(args.task), args.steps, spec.wbc, spec.gait))
+    prob = problem(robot, args.task, args.steps, gait=spec.gait, wbc=spec.wbc)
+    sim = jax.jit(lambda p, g: simulate(prob, p, g, jax.tree_util.tree_map(lambda a: a[0], prob.reference(p))))
 
     def rollout(t):
         p = pa + t * (pb - pa)

@@ -12,6 +12,7 @@ from legopt.designs import get_robot
 from legopt.files import strict
 from legopt.sim import tasks as tk
 from legopt.sim.evaluate import evaluate
+from legopt.sim.problem import problem
 from legopt.validate.loop import validate
 
 ROBOTS = ("dog-v2", "dog-v3")
@@ -26,12 +27,13 @@ def main():
     out = {}
     for name in ROBOTS:
         r = get_robot(name)
-        ev = evaluate(r, r.defaults(), tasks=ts)
+        prob = problem(r, ts)
+        ev = evaluate(prob, r.defaults())
         ev.pop("trajectories")
         out[name] = {"legopt": ev["tasks"], "mujoco": {}}
         for t in ts:
             t0 = time.perf_counter()
-            v = validate(r, r.defaults(), t).to_dict()
+            v = validate(prob, r.defaults(), t.name).to_dict()
             out[name]["mujoco"][t.name] = {k: v[k] for k in ("fell", "fall_time", "cause", "metrics", "tracking")}
             print(f"{name} {t.name}: MuJoCo {'fell: ' + v['cause'] if v['fell'] else 'no fall'} "
                   f"({time.perf_counter() - t0:.0f} s)", flush=True)

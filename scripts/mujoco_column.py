@@ -25,9 +25,10 @@ for name in [n for n in ORDER if (out_dir / f"{n}.validate.json").exists()]:
     if name == "Dog-V2":
         from legopt.designs import get_robot
         from legopt.sim.evaluate import evaluate
+        from legopt.sim.problem import problem
 
         r = get_robot("dog-v2")
-        ours = evaluate(r, r.defaults())["weighted"]
+        ours = evaluate(problem(r), r.defaults())["weighted"]
     else:
         ours = json.loads((runs / name / "result.json").read_text())["final"]
     falls = [f"{t} at {v['fall_time']:.2f} s ({v['cause']})" for t, v in tasks.items() if v["fell"]]

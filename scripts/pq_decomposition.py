@@ -25,6 +25,7 @@ from legopt.optimize.objective import task_weights, ObjectiveSpec
 from legopt.sim import tasks as tk
 from legopt.sim.control import with_control
 from legopt.sim.evaluate import evaluate
+from legopt.sim.problem import problem
 from legopt.validate.loop import validate
 
 
@@ -74,12 +75,13 @@ def main():
         p = robot.vector(constants)
     else:
         p = robot.defaults()
-    res = evaluate(robot, p)
+    prob = problem(robot)
+    res = evaluate(prob, p)
     trajs = res.pop("trajectories")
     rows = {"legopt": {}, "MuJoCo": {}}
     for i, name in enumerate(tk.DEFAULT):
         rows["legopt"][name] = decompose(trajs.u[i], trajs.tau[i], trajs.contact[i], robot.topology)
-        r = validate(robot, p, name)
+        r = validate(prob, p, name)
         rows["MuJoCo"][name] = decompose(r.traces.u, r.traces.tau, r.traces.contact, robot.topology)
         rows["MuJoCo"][name]["fell"] = r.fell
     w = dict(zip(tk.DEFAULT, task_weights(ObjectiveSpec())))
@@ -94,8 +96,9 @@ def main():
     initial = {}
     if not args.calibration:  # the Table II initial designs of Dog V3, ours: the within-leg part beside PQ
         v3 = get_robot("dog-v3")
+        v3_problem = problem(v3)
         for name in ("V3-SMAV+", "V3-SMAV", "V3-PQ+", "V3-PQ", "V3-PZR+", "V3-PZR"):
-            res = evaluate(v3, v3.vector(v3.presets[name]))
+            res = evaluate(v3_problem, v3.vector(v3.presets[name]))
             tr = res.pop("trajectories")
             parts = [decompose(tr.u[i], tr.tau[i], tr.contact[i], v3.topology) for i in range(len(tk.DEFAULT))]
             def mean(k, parts=parts):

@@ -9,7 +9,7 @@ import sys
 from pathlib import Path
 
 from legopt.optimize.config import load_config
-from legopt.optimize.objective import make_objective
+from legopt.optimize.objective import spec_objective
 from legopt.optimize.store import RunStore
 
 
@@ -24,7 +24,7 @@ def main():
         cfg = load_config(store.config, str(path.parent / "config.json"))
         final = store.result["final"]
         p = cfg.robot.vector(final["params"])
-        _, aux = make_objective(cfg.robot, cfg.spec, p).value(p)  # the run's own spec: metric, tasks, barrier, controller
+        _, aux = spec_objective(cfg.robot, cfg.spec, p).value(p)  # the run's own spec: metric, tasks, barrier, controller
         rel = max(abs(aux[k] - final[k]) / abs(final[k]) for k in ("smav", "pq", "pzr"))
         worst = max(worst, rel)
         print(f"{path.parent.name:16s} SMAV {aux['smav']:9.3f} PQ {aux['pq']:9.2f} PZR {aux['pzr']:7.3f}  max rel diff {rel:.1e}")

@@ -17,7 +17,7 @@ import numpy as np
 import legopt  # noqa: F401
 from legopt.designs import get_robot
 from legopt.files import strict
-from legopt.optimize.objective import ObjectiveSpec, make_objective
+from legopt.optimize.objective import ObjectiveSpec, spec_objective
 from legopt.sim import control as ctl
 from legopt.sim import tasks as tk
 
@@ -41,7 +41,7 @@ def main():
         spec = ObjectiveSpec(metric="pzr", tasks=(task,), barrier=False)
         robot = ctl.with_control(base, ("stride_period",), spec.tasks)
         p = robot.defaults()
-        obj = make_objective(robot, spec, p, fixed=base.names)
+        obj = spec_objective(robot, spec, p, fixed=base.names)
         curve = []
         for T in PERIODS:
             t0 = time.perf_counter()

@@ -7,13 +7,13 @@ from __future__ import annotations
 import numpy as np
 
 from legopt.designs import get_robot
-from legopt.optimize.objective import ObjectiveSpec, make_objective
+from legopt.optimize.objective import ObjectiveSpec, spec_objective
 
 
 def test_many_equals_one_by_one():
     robot = get_robot("dog-v2-femur")
     spec = ObjectiveSpec(metric="pzr", steps=80, tasks=("stand", "nominal-trot"))
-    obj = make_objective(robot, spec, robot.defaults())
+    obj = spec_objective(robot, spec, robot.defaults())
     X = np.array([[0.28], [0.05], [0.20], [0.15]])  # the second: femur + shank cannot reach the stance depth
     values = obj.many(X)
     both = obj.many(X, grad=True)

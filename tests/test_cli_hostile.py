@@ -221,7 +221,7 @@ def test_screening_batches_are_split_below_the_deadlock(monkeypatch):
     """Objective.many holds at most MAX_ROLLOUTS (design, task) pairs a call (XLA:CPU deadlocked from 256
     on: the --starts 40 hang), in chunks of one shape, and returns every row in order."""
     robot = get_robot("dog-v2-femur")
-    obj = ob.make_objective(robot, ObjectiveSpec(steps=100), robot.defaults())
+    obj = ob.spec_objective(robot, ObjectiveSpec(steps=100), robot.defaults())
     shapes = []
 
     def fake(robot_, spec, P, w, G):
@@ -275,9 +275,9 @@ def test_no_worker_outlives_its_parent(tmp_path):
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     kids, left = _killed(proc, 2)
     assert not left, f"{len(left)} of {len(kids)} processes outlived legopt sweep"
-    owner = ("from legopt.designs import get_robot\nfrom legopt.optimize.objective import ObjectiveSpec\n"
-             "from legopt.optimize.split import TaskSplit\nimport time\n"
-             "pool = TaskSplit(get_robot('dog-v2-femur'), ObjectiveSpec(steps=100), 2)\ntime.sleep(600)\n")
+    owner = ("from legopt.designs import get_robot\nfrom legopt.optimize.objective import ObjectiveSpec, spec_objective\n"
+             "from legopt.optimize.split import TaskSplit\nimport time\nrobot = get_robot('dog-v2-femur')\n"
+             "pool = TaskSplit(spec_objective(robot, ObjectiveSpec(steps=100), robot.defaults()), 2)\ntime.sleep(600)\n")
     proc = subprocess.Popen([sys.executable, "-c", owner], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     kids, left = _killed(proc, 2)
     assert not left, f"{len(left)} of {len(kids)} processes outlived a TaskSplit's owner"
@@ -301,9 +301,9 @@ def test_a_large_batch_does_not_deadlock():
     """256 (design, task) pairs of the femur in one batched rollout (it hung from 224 with two pool threads)."""
     code = ("import numpy as np, jax.numpy as jnp\nfrom legopt.designs import get_robot\n"
             "from legopt.optimize import objective as ob\nrobot = get_robot('dog-v2-femur')\n"
-            "obj = ob.make_objective(robot, ob.ObjectiveSpec(steps=10), robot.defaults())\n"
+            "obj = ob.spec_objective(robot, ob.ObjectiveSpec(steps=10), robot.defaults())\n"
             "X = np.linspace(0.2, 0.3, 64)[:, None]\n"
             "P = jnp.asarray(np.stack([obj.full(x) for x in X])); G = jnp.asarray(np.stack([obj.guess(x) for x in X]))\n"
-            "v, _ = ob._batch_value(obj.robot, obj._spec, P, obj._w, G)\nprint(np.isfinite(np.asarray(v)).all())\n")
+            "v, _ = ob._batch_value(obj.problem, obj.barrier, P, obj._w, G)\nprint(np.isfinite(np.asarray(v)).all())\n")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=600)
     assert r.returncode == 0 and r.stdout.strip() == "True", r.stderr[-2000:]

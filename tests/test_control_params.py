@@ -12,7 +12,7 @@ from legopt.cli import main
 from legopt.control import planner as pl
 from legopt.designs import get_robot
 from legopt.errors import ConfigError
-from legopt.optimize.objective import ObjectiveSpec, make_objective
+from legopt.optimize.objective import ObjectiveSpec, spec_objective
 from legopt.sim import control as ctl
 
 CONTROL = ("stride_period", "duty_factor", "swing_height", "raibert_gain", "w_swing")
@@ -29,8 +29,8 @@ def test_control_parameters_extend_the_robot():
                                            SPEC.gait.raibert_gain, 1.0])
     # at their defaults the control parameters change nothing: value, every metric, and the gradient
     # with respect to the mechanics (the compiled objectives are the gradient test's)
-    La, aux_a, ga = make_objective(base, SPEC, base.defaults()).value_and_grad(base.defaults())
-    Lb, aux_b, gb = make_objective(robot, SPEC, p, fixed=CONTROL).value_and_grad(p[:-5])
+    La, aux_a, ga = spec_objective(base, SPEC, base.defaults()).value_and_grad(base.defaults())
+    Lb, aux_b, gb = spec_objective(robot, SPEC, p, fixed=CONTROL).value_and_grad(p[:-5])
     # equal in exact arithmetic; constants and traced parameters compile to different programs
     np.testing.assert_allclose([Lb, *(aux_b[k] for k in ("smav", "pq", "pzr"))],
                                [La, *(aux_a[k] for k in ("smav", "pq", "pzr"))], rtol=1e-12, atol=0)
@@ -52,7 +52,7 @@ def test_control_gradients_match_central_differences():
     differences; the contact flags do not move for steps this small (a switch would need to cross a step)."""
     robot = ctl.with_control(get_robot("dog-v2"), CONTROL, SPEC.tasks, SPEC.gait)
     p = robot.defaults()
-    obj = make_objective(robot, SPEC, p, fixed=robot.mechanical.names)
+    obj = spec_objective(robot, SPEC, p, fixed=robot.mechanical.names)
     assert obj.free == CONTROL
     x = p[-5:]
     # one set of central differences serves the three metrics: L is each one's value (−PQ for PQ;
@@ -60,7 +60,7 @@ def test_control_gradients_match_central_differences():
     sense = {"smav": 1.0, "pq": -1.0, "pzr": 1.0}
     aux_fd = central_difference(lambda z: np.array([s * obj.value(z)[1][m] for m, s in sense.items()]), x, 1e-6)
     for fd, metric in zip(aux_fd, sense):
-        o = make_objective(robot, ObjectiveSpec(**{**SPEC.__dict__, "metric": metric}), p, robot.mechanical.names)
+        o = spec_objective(robot, ObjectiveSpec(**{**SPEC.__dict__, "metric": metric}), p, robot.mechanical.names)
         _, _, g_rev = o.value_and_grad(x, "reverse")
         _, _, g_fwd = o.value_and_grad(x, "forward")
         np.testing.assert_allclose(g_fwd, g_rev, rtol=1e-9, atol=1e-12)

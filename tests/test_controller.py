@@ -5,6 +5,7 @@ closed chains of Dog V3 under load) are exercised; the full 508-step horizon of 
 Table II design and task is the `slow` tier.
 """
 
+import jax
 import jax.numpy as jnp
 import numpy as np
 import pytest
@@ -12,6 +13,7 @@ import qpsolvers
 
 from legopt.control import planner as pl
 from legopt.control.qp import solve_qp
+from legopt.control.step import controller
 from legopt.control.wbc import WBCConfig, assemble
 from legopt.designs import get_robot
 from legopt.errors import DesignError, InfeasibleDesignError
@@ -19,6 +21,7 @@ from legopt.model import dynamics as dyn
 from legopt.model import spatial as sp
 from legopt.sim import tasks as tk
 from legopt.sim.evaluate import evaluate
+from legopt.sim.problem import problem
 from legopt.sim.initial_state import initial_state
 from legopt.sim.tasks import TASKS
 
@@ -46,7 +49,7 @@ def check_tracking(res, speeds=True):
 def test_short_rollouts_all_tasks(name, preset):
     robot = get_robot(name)
     p = robot.vector(robot.presets[preset]) if preset else robot.defaults()
-    res = evaluate(robot, p, steps=100, gait=SHORT_GAIT)
+    res = evaluate(problem(robot, steps=100, gait=SHORT_GAIT), p)
     check_tracking(res, speeds=False)
     trot = res["tasks"]["nominal-trot"]
     contact = np.asarray(res["trajectories"].contact[list(TASKS).index("nominal-trot")])
@@ -59,7 +62,9 @@ def controller_qps(robot, p, n=4, seed=0):
     rng = np.random.default_rng(seed)
     topo, geom = robot.topology, robot.build(p)
     q0, _ = initial_state(robot, jnp.asarray(p), jnp.asarray(robot.initial_guess(p)))
-    spec = tk.reference("nominal-trot")
+    pb = problem(robot, ("nominal-trot",))
+    spec = jax.tree_util.tree_map(lambda a: a[0], pb.refs)
+    ctrl = controller(pb, geom, spec, jnp.asarray(q0[:3]))
     out = []
     for k in range(n):
         q = np.asarray(q0).copy()
@@ -71,7 +76,7 @@ def controller_qps(robot, p, n=4, seed=0):
         tg = pl.Targets(base, D.feet_pos + 0.01 * rng.normal(size=(4, 3)), jnp.zeros((4, 3)), jnp.zeros((4, 3)), contact,
                         jnp.zeros(4))
         R = sp.quat_to_rot(jnp.asarray(q[3:7]))
-        out.append(assemble(topo, geom, WBC, tk.H, jnp.asarray(q), jnp.asarray(u), D, R, tg))
+        out.append(assemble(ctrl, jnp.asarray(q), jnp.asarray(u), D, R, tg))
     return out
 
 
@@ -84,11 +89,11 @@ def test_controller_qp_matches_independent_solver(name, preset):
         ref = qpsolvers.solve_qp(Q, c, G, l, A, b, solver="clarabel", tol_gap_abs=1e-12, tol_gap_rel=1e-12,
                                  tol_feas=1e-12)  # (at 1e-10 its solution of Dog V3's QP is off by 1.7e-3: measured)
         assert ref is not None
-        sol = solve_qp(*qp, iterations=40, kappa=1e-11)
+        sol = solve_qp(qp, iterations=40, kappa=1e-11)
         scale = max(1.0, np.abs(ref).max())
         assert np.abs(np.asarray(sol.z) - ref).max() <= 1e-6 * scale
         # the controller's own relaxed barrier (kappa) stays close to the exact optimum
-        sol_ctrl = solve_qp(*qp, iterations=WBC.qp_iterations, kappa=WBC.qp_kappa)
+        sol_ctrl = solve_qp(qp, iterations=WBC.qp_iterations, kappa=WBC.qp_kappa)
         assert float(sol_ctrl.primal_residual) <= 1e-8
         assert np.abs(np.asarray(sol_ctrl.z) - ref).max() <= 1e-2 * scale
 
@@ -96,7 +101,7 @@ def test_controller_qp_matches_independent_solver(name, preset):
 def test_qp_failure_is_reported_not_silent():
     """A design whose hind leg fails on CROUCHED TROT: the first bad QP step is named."""
     robot = get_robot("dog-v3")
-    res = evaluate(robot, robot.vector(robot.presets["paper:V3-SMAV+"]), steps=120, tasks=("crouched-trot",))
+    res = evaluate(problem(robot, ("crouched-trot",), 120), robot.vector(robot.presets["paper:V3-SMAV+"]))
     fail = res["tasks"]["crouched-trot"]["tracking"]["qp_failure"]
     # (the window brackets the failure inside the trot; its exact step is one rounding path's)
     assert fail is not None and 60 < fail["step"] < 120 and fail["primal_residual"] > 1e-6
@@ -113,9 +118,9 @@ def test_unknown_task_is_refused_by_name():
 def test_infeasible_design_refused_before_simulation():
     robot = get_robot("dog-v3")
     with pytest.raises(InfeasibleDesignError, match="upper_five_bar"):
-        evaluate(robot, robot.vector({"a1": 0.02, "a5": 0.05}), steps=10)
+        evaluate(problem(robot, steps=10), robot.vector({"a1": 0.02, "a5": 0.05}))
     with pytest.raises(DesignError):
-        evaluate(robot, np.full(10, 9.0), steps=10)
+        evaluate(problem(robot, steps=10), np.full(10, 9.0))
 
 
 def test_simulate_cli_writes_mujoco_convention_npz(tmp_path, capsys):
@@ -137,4 +142,4 @@ def test_simulate_cli_writes_mujoco_convention_npz(tmp_path, capsys):
 def test_full_horizon_all_tasks(name, preset):
     robot = get_robot(name)
     p = robot.vector(robot.presets[preset]) if preset else robot.defaults()
-    check_tracking(evaluate(robot, p))
+    check_tracking(evaluate(problem(robot), p))

@@ -18,6 +18,7 @@ from legopt.designs import get_robot
 from legopt.errors import ConfigError
 from legopt.sim import tasks as tk
 from legopt.sim.evaluate import evaluate
+from legopt.sim.problem import problem
 
 GAITS_FILE = Path(__file__).parent.parent / "tasks" / "gaits.toml"
 CFG = pl.GaitConfig()
@@ -143,7 +144,7 @@ def dog_v2_gaits():
     """Dog V2 on walk, pace and the turning trot, the whole 508 steps (one batch of rollouts)."""
     ts = {t.name: t for t in tk.load(GAITS_FILE)}
     robot = get_robot("dog-v2")
-    res = evaluate(robot, robot.defaults(), tasks=(ts["walk"], ts["pace"], ts["turning-trot"], ts["trot"]))
+    res = evaluate(problem(robot, (ts["walk"], ts["pace"], ts["turning-trot"], ts["trot"])), robot.defaults())
     res.pop("trajectories")
     return res["tasks"]
 

@@ -21,7 +21,8 @@ import pytest
 from helpers import central_difference
 from legopt.control import planner as pl
 from legopt.designs import get_robot
-from legopt.optimize.objective import FD_STEP, ObjectiveSpec, design_losses, make_objective
+from legopt import metrics as mt
+from legopt.optimize.objective import FD_STEP, ObjectiveSpec, design_losses, spec_objective
 
 SHORT = ObjectiveSpec(steps=100, gait=pl.GaitConfig(settle_time=0.1, ramp_time=0.4))
 
@@ -30,7 +31,9 @@ def setup(name, preset, spec=SHORT):
     robot = get_robot(name)
     p = robot.vector(robot.presets[preset]) if preset else robot.defaults()
     guess = jnp.asarray(robot.initial_guess(p))
-    f = lambda x: design_losses(robot, spec, x, guess)[0]  # noqa: E731
+    pb, barrier = spec.problem(robot), spec.condition_barrier
+    paper = jnp.array([list(mt.METRICS).index(k) for k in mt.PAPER])  # (a stand's cost of transport is undefined)
+    f = lambda x: design_losses(pb, barrier, x, guess)[0][paper]  # noqa: E731
     return robot, p, f
 
 
@@ -82,8 +85,9 @@ def test_initial_state_sensitivity_matters():
     robot = get_robot("dog-v2-femur")
     p = robot.defaults()
     guess = jnp.asarray(robot.initial_guess(p))
-    f_s0 = lambda x: design_losses(robot, SHORT, x, guess)[0]  # noqa: E731
-    f_cut = lambda x: design_losses(robot, SHORT, x, guess, s0=False)[0]  # noqa: E731
+    pb, barrier = SHORT.problem(robot), SHORT.condition_barrier
+    f_s0 = lambda x: design_losses(pb, barrier, x, guess)[0][0]  # noqa: E731  (SMAV)
+    f_cut = lambda x: design_losses(pb, barrier, x, guess, s0=False)[0][0]  # noqa: E731
     fd = central(jax.jit(f_s0), p, FD_STEP)
     g_s0 = np.asarray(jax.jit(jax.jacfwd(f_s0))(jnp.asarray(p)))
     g_cut = np.asarray(jax.jit(jax.jacfwd(f_cut))(jnp.asarray(p)))
@@ -94,7 +98,7 @@ def test_initial_state_sensitivity_matters():
 def test_objective_modes_and_fixed_parameters():
     robot = get_robot("dog-v2-femur")
     spec = ObjectiveSpec(metric="pzr", steps=80, tasks=("stand", "nominal-trot"))  # test_batch's: compiled once
-    obj = make_objective(robot, spec, robot.defaults())
+    obj = spec_objective(robot, spec, robot.defaults())
     v_r, aux, g_r = obj.value_and_grad(robot.defaults(), "reverse")
     v_f, _, g_f = obj.value_and_grad(robot.defaults(), "forward")
     v_d, _, g_d = obj.value_and_grad(robot.defaults(), "fd")
@@ -129,6 +133,23 @@ def test_full_horizon_gradient():
     assert well.all()
 
 
+def test_cost_of_transport_gradient_is_exact():
+    """Cost of transport is one registry entry and exact like the paper's metrics: its work, the
+    robot's mass and the distance travelled all move with the design (Dog V2's femur, a short trot).
+    A task set with a task that does not travel is refused by name."""
+    robot = get_robot("dog-v2-femur")
+    p = robot.defaults()
+    spec = ObjectiveSpec(metric="cost_of_transport", steps=100, tasks=("nominal-trot",), gait=SHORT.gait)
+    obj = spec_objective(robot, spec, p)
+    v_r, aux, g_r = obj.value_and_grad(p, "reverse")
+    v_d, _, g_d = obj.value_and_grad(p, "fd")
+    assert np.isfinite(v_r) and v_r > 0 and aux["cost_of_transport"] == pytest.approx(v_r)
+    assert v_d == pytest.approx(v_r, rel=1e-10)
+    assert np.abs(g_r).min() > 0 and np.allclose(g_r, g_d, rtol=1e-4)
+    with pytest.raises(ValueError, match="stand"):
+        spec_objective(robot, ObjectiveSpec(metric="cost_of_transport", steps=100), p)
+
+
 @pytest.mark.slow
 def test_objective_fixed_subset_dog_v3():
     """The '+' runs' objective (a2 = ξ fixed): the adjoint on the full vector, restricted to the
@@ -136,7 +157,7 @@ def test_objective_fixed_subset_dog_v3():
     robot = get_robot("dog-v3")
     p = robot.vector(robot.presets["paper:V3-SMAV+"])
     spec = ObjectiveSpec(metric="pq", steps=40, tasks=("stand",))
-    obj = make_objective(robot, spec, p, ("a2", "xi"))
+    obj = spec_objective(robot, spec, p, ("a2", "xi"))
     x = p[[robot.names.index(n) for n in obj.free]]
     assert obj.free == ("a1", "a3", "a4", "a5", "b1", "b2", "b3", "b4")
     v_r, _, g_r = obj.value_and_grad(x, "reverse")

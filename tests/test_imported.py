@@ -25,8 +25,9 @@ from legopt.designs.robot_file import model_path
 from legopt.export import export_design
 from legopt.model import dynamics as dyn
 from legopt.model.tree import joint_positions, site_positions_local
-from legopt.optimize.objective import ObjectiveSpec, make_objective
+from legopt.optimize.objective import ObjectiveSpec, spec_objective
 from legopt.sim.evaluate import evaluate
+from legopt.sim.problem import problem
 from legopt.sim.tasks import TASKS
 from legopt.validate.loop import validate
 
@@ -97,7 +98,7 @@ def test_dog_v2_round_trip(tmp_path):
     p = np.array([0.25])
     for a, b in zip(_positions(builtin, p), _positions(imported, p, builtin)):
         assert np.abs(a - b).max() < 1e-14
-    (v0, _, g0), (v1, _, g1) = (make_objective(r, SHORT, p).value_and_grad(p) for r in (builtin, imported))
+    (v0, _, g0), (v1, _, g1) = (spec_objective(r, SHORT, p).value_and_grad(p) for r in (builtin, imported))
     assert v1 == pytest.approx(v0, rel=1e-9) and np.allclose(g1, g0, rtol=1e-9, atol=0)
 
 
@@ -116,8 +117,8 @@ def test_dog_v3_round_trip(tmp_path):
     for a, b in zip(_positions(builtin, full), _positions(imported, x, builtin)):
         assert np.abs(a - b).max() < 1e-14
     fixed = [n for n in v3.names if n not in ("a3", "b2")]
-    ref = make_objective(builtin, SHORT, full, fixed).value_and_grad(x)
-    got = make_objective(imported, SHORT, x).value_and_grad(x)
+    ref = spec_objective(builtin, SHORT, full, fixed).value_and_grad(x)
+    got = spec_objective(imported, SHORT, x).value_and_grad(x)
     assert got[0] == pytest.approx(ref[0], rel=1e-9) and np.allclose(got[2], ref[2], rtol=1e-9, atol=0)
 
 
@@ -163,9 +164,9 @@ def _check_tracking(res, task_names):
 @pytest.mark.parametrize("path", [GO2, pytest.param(SOLO, marks=pytest.mark.slow)], ids=["go2", "solo12"])
 def test_stands_and_trots_short(path):
     robot = get_robot(path)
-    res = evaluate(robot, robot.defaults(), steps=150)
+    res = evaluate(problem(robot, steps=150), robot.defaults())
     _check_tracking(res, TASKS)
-    mj = validate(robot, robot.defaults(), "power-trot", steps=120)
+    mj = validate(problem(robot, ("power-trot",), 120), robot.defaults())
     assert not mj.fell, mj.cause
     assert mj.tracking["height_error_max_m"] <= 0.02 and mj.tracking["roll_pitch_max_deg"] <= 5.0
 
@@ -174,9 +175,9 @@ def test_stands_and_trots_short(path):
 @pytest.mark.parametrize("path", [GO2, SOLO], ids=["go2", "solo12"])
 def test_stands_and_trots_all_tasks(path):
     robot = get_robot(path)
-    _check_tracking(evaluate(robot, robot.defaults()), TASKS)
+    _check_tracking(evaluate(problem(robot), robot.defaults()), TASKS)
     for task in TASKS:
-        mj = validate(robot, robot.defaults(), task)
+        mj = validate(problem(robot), robot.defaults(), task)
         assert not mj.fell, (task, mj.cause)
         assert mj.tracking["height_error_max_m"] <= 0.02 and mj.tracking["roll_pitch_max_deg"] <= 5.0, task
         if "stride_speed_error_max_m_s" in mj.tracking:
@@ -190,7 +191,7 @@ def test_length_gradients_equal_central_differences(path):
     robot = get_robot(path)
     spec = ObjectiveSpec(steps=100, tasks=("stand", "nominal-trot"), gait=pl.GaitConfig(settle_time=0.1, ramp_time=0.4))
     x = robot.defaults() + [0.004, -0.003, 0.002, 0.005]
-    obj = make_objective(robot, spec, x)
+    obj = spec_objective(robot, spec, x)
     _, _, g = obj.value_and_grad(x)
     fd = central_difference(lambda z: obj.value_and_grad(z)[0], x, 1e-6)  # (the compiled program above)
     assert np.abs(g - fd).max() <= 1e-5 * np.abs(fd).max(), (g, fd)

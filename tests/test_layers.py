@@ -85,3 +85,54 @@ def test_no_module_outside_designs_names_a_robot(path):
     for node in _strings(ast.parse(path.read_text())):
         for name in ROBOTS:
             assert name not in node.value, f"{path.relative_to(SRC)}:{node.lineno} names robot {name!r}"
+
+
+def _module(path: Path) -> str:
+    rel = path.relative_to(SRC).with_suffix("")
+    parts = ["legopt", *rel.parts]
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
+
+def _graph() -> dict[str, set[str]]:
+    """Module → the legopt modules it imports anywhere in it (function-level imports included), each
+    import resolved to the deepest module that exists (`from .x import f` is module x, `from . import y`
+    module y)."""
+    names = {_module(p) for p in MODULES}
+    graph = {}
+    for path in MODULES:
+        me = _module(path)
+        out = set()
+        for _, name in _imports(path):
+            while name not in names and "." in name:
+                name = name.rpartition(".")[0]
+            if name != me and name in names:
+                out.add(name)
+        graph[me] = out
+    return graph
+
+
+def test_the_import_graph_has_no_cycle():
+    """No two modules import each other, directly or around a circle, not even from inside a function
+    (issue 29: sim/control.py and sim/tasks.py did, one import hidden in a function). A package's
+    __init__ importing its own modules is not a cycle of ideas, so a package's own children are left out
+    of its edges."""
+    graph = _graph()
+    for me, out in graph.items():
+        graph[me] = {m for m in out if not m.startswith(me + ".")}
+    state, stack = {}, []
+
+    def visit(m):
+        state[m] = "open"
+        stack.append(m)
+        for n in sorted(graph[m]):
+            if state.get(n) == "open":
+                cycle = stack[stack.index(n):] + [n]
+                pytest.fail("import cycle: " + " → ".join(cycle))
+            if n not in state:
+                visit(n)
+        stack.pop()
+        state[m] = "done"
+
+    for m in sorted(graph):
+        if m not in state:
+            visit(m)

@@ -1,4 +1,6 @@
-"""Metrics on hand-built trajectories equal hand-computed values."""
+"""Metrics on hand-built trajectories equal hand-computed values; the registry is the one list of them."""
+
+from types import SimpleNamespace
 
 import jax.numpy as jnp
 import numpy as np
@@ -10,33 +12,60 @@ from legopt import metrics as mt
 ACT = (1, 3)
 U = jnp.array([[9.0, 1.0, 9.0, 2.0], [9.0, -1.0, 9.0, 3.0], [9.0, 2.0, 9.0, -1.0]])
 TAU = jnp.array([[5.0, 5.0], [2.0, 1.0], [3.0, 4.0]])
+H = 0.01
+
+
+def _rec(travel=2.0):
+    q = jnp.zeros((3, 7)).at[-1, 0].set(travel)  # the base moves `travel` m forward over the run
+    return SimpleNamespace(q=q, u=U, tau=TAU)
+
+
+CTX = mt.Context(ACT, 10.0, H)
+
+
+def value(name, rec=None, ctx=CTX):
+    return float(mt.METRICS[name].value(_rec() if rec is None else rec, ctx))
 
 
 def test_smav_skips_first_step_and_averages_over_n():
     # k = 1, 2: ‖τ‖² = 5, 25 → (5 + 25) / 3
-    assert float(mt.smav(TAU)) == pytest.approx(30.0 / 3)
+    assert value("smav") == pytest.approx(30.0 / 3)
 
 
 def test_power_pq_pzr():
     pi = np.asarray(mt.power(U, TAU, ACT))
     assert np.allclose(pi, [[5.0, 10.0], [-2.0, 3.0], [6.0, -4.0]])
     # PQ: k=1: (1)² − (4 + 9) = −12 ; k=2: (2)² − (36 + 16) = −48 → −60 / 3
-    assert float(mt.pq(U, TAU, ACT)) == pytest.approx(-20.0)
+    assert value("pq") == pytest.approx(-20.0)
     # PZR: k=1: 3 ; k=2: 6 → 9 / 3
-    assert float(mt.pzr(U, TAU, ACT)) == pytest.approx(3.0)
-    assert float(mt.loss("pq", U, TAU, ACT)) == pytest.approx(20.0)
-    assert float(mt.loss("pzr", U, TAU, ACT)) == pytest.approx(3.0)
+    assert value("pzr") == pytest.approx(3.0)
+    assert mt.METRICS["pq"].sense == -1.0 and mt.METRICS["pzr"].sense == 1.0  # PQ is maximised
 
 
 def test_cost_of_transport_and_peak():
-    # positive work: (5 + 10 + 3 + 6) · h ; weight 10 kg, distance 2 m
-    h = 0.01
-    cot = float(mt.cost_of_transport(U, TAU, ACT, 10.0, 2.0, h, gravity=10.0))
-    assert cot == pytest.approx(24 * h / (10 * 10 * 2))
-    assert np.isnan(float(mt.cost_of_transport(U, TAU, ACT, 10.0, 0.0, h)))
+    # positive work: (5 + 10 + 3 + 6) · h ; mass 10 kg, distance 2 m
+    assert value("cost_of_transport") == pytest.approx(24 * H / (10 * mt.GRAVITY * 2))
+    still = _rec(travel=0.0)
+    assert np.isnan(value("cost_of_transport", still))
+    assert "0.0 mm forward" in mt.METRICS["cost_of_transport"].undefined(still)
     assert float(mt.peak_torque(TAU)) == 5.0
 
 
-def test_unknown_metric():
-    with pytest.raises(ValueError, match="valid: smav, pq, pzr"):
-        mt.loss("energy", U, TAU, ACT)
+def test_integrands_mean_is_the_metric():
+    parts = mt.integrands(_rec(), CTX)
+    assert set(parts) == {"smav", "pq", "pzr"}  # cost of transport is no time mean
+    for k, v in parts.items():
+        assert float(mt.mean(v)) == pytest.approx(value(k))
+
+
+def test_unknown_metric_lists_the_registry():
+    with pytest.raises(ValueError, match="valid: smav, pq, pzr, cost_of_transport"):
+        mt.metric("energy")
+
+
+def test_cli_metric_choices_are_the_registry(capsys):
+    from legopt.cli import main
+
+    assert main(["gradient", "--metric", "energy"]) == 2
+    err = capsys.readouterr().err
+    assert "energy" in err and all(f"'{k}'" in err for k in mt.METRICS)

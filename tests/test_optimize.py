@@ -18,7 +18,7 @@ from legopt.designs import get_robot
 from legopt.errors import ConfigError, InfeasibleDesignError
 from legopt.optimize import run
 from legopt.optimize.config import Options, RunConfig, load_config, run_config
-from legopt.optimize.objective import ObjectiveSpec, make_objective
+from legopt.optimize.objective import ObjectiveSpec, spec_objective
 from legopt.optimize.store import EVALS, FROZEN, RunError, RunStore
 
 V2F = get_robot("dog-v2-femur")
@@ -225,7 +225,7 @@ def test_real_rollout_objective_resume(tmp_path):
     full = run.start(tmp_path / "a", cfg, progress=quiet)
     assert full["final"]["L"] < full["initial"]["L"]  # it improves SMAV
     with pytest.raises(KeyboardInterrupt):
-        run.start(tmp_path / "b", cfg, progress=quiet, objective=Killed(make_objective(V2F, SPEC, V2F.defaults()), 3))
+        run.start(tmp_path / "b", cfg, progress=quiet, objective=Killed(spec_objective(V2F, SPEC, V2F.defaults()), 3))
     resumed = run.optimize(RunStore.open(tmp_path / "b"), progress=quiet)
     assert resumed["final"]["params"] == full["final"]["params"] and resumed["final"]["L"] == full["final"]["L"]
     # CLI on the finished runs: the table and the drawing

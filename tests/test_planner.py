@@ -1,4 +1,5 @@
 from functools import lru_cache
+from types import SimpleNamespace
 
 import jax
 import jax.numpy as jnp
@@ -24,6 +25,11 @@ P = CFG.stride_period
 HIP_OFFSETS = jnp.array([[0.3, 0.15, 0.0], [0.3, -0.15, 0.0],
                          [-0.3, 0.15, 0.0], [-0.3, -0.15, 0.0]])   # FL FR HL HR
 BASE0 = jnp.array([0.0, 0.0, 0.48])
+
+
+def _settings(spec):
+    """What `plan` reads of the step's Controller (control/step.py): the reference, gait, base anchor and h."""
+    return SimpleNamespace(ref=spec, gait=CFG, base0=BASE0, h=DT)
 FEET0 = HIP_OFFSETS * jnp.array([1.0, 1.0, 0.0])                    # under the hips, z = 0
 
 
@@ -135,8 +141,7 @@ def _rollout(spec, dv):
         state, feet = carry
         t = k * DT
         ref = base_reference(t, spec, CFG, BASE0)
-        state, tg = plan(state, t, spec, CFG, ref.pos, ref.vel + dv,
-                         ref.pos + HIP_OFFSETS, feet, BASE0, DT)
+        state, tg = plan(_settings(spec), state, t, ref.vel + dv, ref.pos + HIP_OFFSETS, feet)
         return (state, tg.feet_pos), (tg, state)
     return jax.lax.scan(step, (planner_init(FEET0), FEET0), jnp.arange(N_STEPS))[1]
 
@@ -268,8 +273,7 @@ def test_jacobian_wrt_state_matches_central_differences():
 
     @jax.jit
     def f(state, base_pos, base_vel, feet):
-        _, tg = plan(state, t, spec, CFG, base_pos, base_vel, base_pos + HIP_OFFSETS,
-                     feet, BASE0, DT)
+        _, tg = plan(_settings(spec), state, t, base_vel, base_pos + HIP_OFFSETS, feet)
         return jnp.concatenate([tg.feet_pos.ravel(), tg.feet_vel.ravel(),
                                 tg.feet_acc.ravel(), tg.base.pos, tg.base.vel])
 

@@ -7,7 +7,7 @@ import pytest
 import qpsolvers
 
 from helpers import central_difference
-from legopt.control.qp import QPError, QPSolution, check_solution, solve_qp
+from legopt.control.qp import QP, QPError, QPSolution, check_solution, solve_qp
 
 ROBOT = (58, 46, 44)  # n, m, p of the whole-body controller's QP
 
@@ -44,7 +44,7 @@ def clarabel(qp):
 
 
 def solve(qp, **kw):
-    return solve_qp(qp["Q"], qp["c"], qp["A"], qp["b"], qp["G"], qp["l"], **kw)
+    return solve_qp(QP(qp["Q"], qp["c"], qp["A"], qp["b"], qp["G"], qp["l"]), **kw)
 
 
 # kappa = 1e-10 moves the solution by O(kappa / nu*) ~ 1e-10, far below the
@@ -213,10 +213,10 @@ def test_inside_scan_jit_and_derivatives():
 
 def test_infeasible_is_reported():
     # z0 <= -1 and z0 >= 1, with one equality to keep m > 0
-    sol = solve_qp(
+    sol = solve_qp(QP(
         jnp.eye(2), jnp.zeros(2), jnp.array([[0.0, 1.0]]), jnp.array([0.5]),
         jnp.array([[1.0, 0.0], [-1.0, 0.0]]), jnp.array([-1.0, -1.0]),
-    )  # fmt: skip
+    ))  # fmt: skip
     for v in sol:
         assert np.all(np.isfinite(v))
     with pytest.raises(QPError, match="primal residual"):

@@ -11,8 +11,9 @@ import pytest
 from helpers import assert_one_line_error
 from legopt.cli import main
 from legopt.designs import get_robot
-from legopt.optimize.objective import ObjectiveSpec, make_objective
+from legopt.optimize.objective import ObjectiveSpec, spec_objective
 from legopt.sim.evaluate import evaluate
+from legopt.sim.problem import problem
 
 RUN = """
 robot = "dog-v2-femur"
@@ -71,8 +72,8 @@ def test_task_weights_enter_the_objective():
     robot = get_robot("dog-v2-femur")
     p = robot.defaults()
     # 320 steps, stand and nominal trot: the rollouts of test_report's run, compiled once
-    both = make_objective(robot, ObjectiveSpec(metric="smav", steps=320, tasks=("stand", "nominal-trot"),
+    both = spec_objective(robot, ObjectiveSpec(metric="smav", steps=320, tasks=("stand", "nominal-trot"),
                                                weights=(3.0, 1.0)), p)
-    per_task = evaluate(robot, p, steps=320, tasks=("stand", "nominal-trot"))["tasks"]
+    per_task = evaluate(problem(robot, ("stand", "nominal-trot"), 320), p)["tasks"]
     one = [per_task[t]["metrics"]["smav"] for t in ("stand", "nominal-trot")]  # (the femur has no loops: no barrier)
     assert np.isclose(both.value(p)[0], (3 * one[0] + one[1]) / 4, rtol=1e-10)  # other compilations (vmap widths, modes) round otherwise

@@ -14,7 +14,7 @@ import pytest
 from legopt.cli import main
 from legopt.designs import get_robot
 from legopt.errors import InfeasibleDesignError
-from legopt.optimize.objective import ObjectiveSpec, make_objective
+from legopt.optimize.objective import ObjectiveSpec, spec_objective
 from legopt.optimize.split import DesignPool, SplitObjective, TaskSplit, groups
 from legopt.optimize.store import RunError
 
@@ -34,7 +34,7 @@ def test_groups():
 def test_split_equals_one_process(name, preset, spec, refused):
     robot = get_robot(name)
     p = robot.vector(robot.presets[preset]) if preset else robot.defaults()
-    obj = make_objective(robot, spec, p, fixed=("a2", "xi") if preset else ())
+    obj = spec_objective(robot, spec, p, fixed=("a2", "xi") if preset else ())
     split = SplitObjective(obj, 2)
     try:
         x = p[[robot.names.index(n) for n in obj.free]]
@@ -43,6 +43,9 @@ def test_split_equals_one_process(name, preset, spec, refused):
         assert abs(v2 - v1) <= 1e-10 * abs(v1)  # other compilations (vmap widths, modes) round otherwise
         assert np.abs(g2 - g1).max() <= 1e-9 * np.abs(g1).max()
         for k, v in aux1.items():
+            if np.isnan(v):  # a stand's cost of transport is undefined in both
+                assert np.isnan(aux2[k]), k
+                continue
             assert abs(aux2[k] - v) <= 1e-11 * max(abs(v), 1.0), k  # (loop gaps ~1e-9 m: round-off is absolute)
         bad = x.copy()
         bad[obj.free.index(refused[0])] = refused[1]  # the upper five-bar cannot close; the femur cannot reach
@@ -69,7 +72,7 @@ def test_optimize_with_task_workers(tmp_path, capsys, monkeypatch):
 def test_design_pool_equals_one_process():
     robot = get_robot("dog-v2-femur")
     # test_batch's objective: its compiled batch of four is this process's too
-    obj = make_objective(robot, ObjectiveSpec(metric="pzr", steps=80, tasks=("stand", "nominal-trot")),
+    obj = spec_objective(robot, ObjectiveSpec(metric="pzr", steps=80, tasks=("stand", "nominal-trot")),
                          robot.defaults())
     X = np.array([[0.15], [0.2], [0.05], [0.3]])  # 0.05 m: cannot reach the stance depth
     # in two batches of two: the program each worker loads, compiled here once (not by both at once)

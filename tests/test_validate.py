@@ -9,8 +9,14 @@ from legopt import metrics as mt
 from legopt.designs import get_robot
 from legopt.model.tree import total_mass
 from legopt.report.stride import stride_integrands, stride_plot
-from legopt.sim.evaluate import evaluate
-from legopt.sim.tasks import H
+from types import SimpleNamespace
+
+import jax
+
+from legopt.errors import ConfigError
+from legopt.sim.evaluate import context, evaluate
+from legopt.sim.problem import problem
+from legopt.sim.tasks import H, steps_of
 from legopt.validate.loop import Settings, Trace, ValidationResult, _substeps, save_npz, validate
 from legopt.validate.model import ModelTuning, ValidationError
 
@@ -34,9 +40,14 @@ def _design(robot_name, preset):
 CI_DESIGNS = [("dog-v2", None), ("dog-v3", "paper:V3-SMAV")]  # the V2 baseline; a well-conditioned V3
 
 
+def _validate(robot, p, task="nominal-trot", duration=None, **kw):
+    """validate on one task, over `duration` seconds (None: the task's 508 steps)."""
+    return validate(problem(robot, (task,), None if duration is None else steps_of(duration)), p, **kw)
+
+
 @pytest.fixture(scope="module")
 def ci_runs():
-    return {d: validate(*_design(*d), duration=CI_DURATION) for d in CI_DESIGNS}
+    return {d: _validate(*_design(*d), duration=CI_DURATION) for d in CI_DESIGNS}
 
 
 def _check_trot(res: ValidationResult, robot):
@@ -74,7 +85,7 @@ def test_metrics_close_to_our_simulator(ci_runs, design):
     squares of joint powers, picks up most of the soft-contact vibration."""
     res = ci_runs[design]
     robot, p = _design(*design)
-    ours = evaluate(robot, p, steps=len(res.traces.t), tasks=("nominal-trot",))["tasks"]["nominal-trot"]["metrics"]
+    ours = evaluate(problem(robot, ("nominal-trot",), len(res.traces.t)), p)["tasks"]["nominal-trot"]["metrics"]
     for k, (lo, hi) in {"smav": (0.9, 1.1), "pq": (0.5, 2.0), "pzr": (0.8, 1.25)}.items():
         assert np.isfinite(res.metrics[k])
         assert lo <= res.metrics[k] / ours[k] <= hi, (k, res.metrics[k], ours[k])
@@ -82,40 +93,44 @@ def test_metrics_close_to_our_simulator(ci_runs, design):
 
 def test_metrics_are_metrics_py_of_the_traces(ci_runs):
     res = ci_runs[CI_DESIGNS[0]]
-    topo = get_robot("dog-v2").topology
-    ref = mt.all_metrics(res.traces.u, res.traces.tau, topo.actuated_dofs)
-    assert {k: float(v) for k, v in ref.items()} == pytest.approx(res.metrics, rel=1e-12)
+    robot, p = _design(*CI_DESIGNS[0])
+    ctx = context(problem(robot), p)
+    rec = jax.tree_util.tree_map(np.asarray, res.traces)
+    ref = {k: float(m.value(rec, ctx)) for k, m in mt.METRICS.items()}
+    assert all(np.isfinite(list(ref.values())))  # 1 s of trot: the base travels, so every metric is defined
+    assert ref == pytest.approx({k: res.metrics[k] for k in mt.METRICS}, rel=1e-12)
 
 
 def test_a_fall_is_reported_not_raised():
     robot, p = _design("dog-v2", None)
     kick = np.zeros(robot.topology.nv)
     kick[3] = 8.0  # rad/s roll rate at t = 0
-    res = validate(robot, p, duration=CI_DURATION, qvel_offset=kick)
+    res = _validate(robot, p, duration=CI_DURATION, qvel_offset=kick)
     assert res.fell and 0.0 < res.fall_time < CI_DURATION
     assert "at t =" in res.cause
     n = len(res.traces.t)
     assert 0 < n < round(CI_DURATION / H) and res.simulated == pytest.approx(n * H)
     assert all(len(v) == n for v in res.traces)
-    assert set(res.metrics) == {"smav", "pq", "pzr"} and all(np.isfinite(list(res.metrics.values())))
+    assert set(mt.METRICS) <= set(res.metrics) <= set(mt.METRICS) | {f"{k}_reason" for k in mt.METRICS}
+    assert all(np.isfinite(res.metrics[k]) for k in mt.PAPER)
     json.dumps(res.to_dict())  # the summary is JSON-ready
 
 
 def test_substeps_hold_the_control_period():
     dt = 0.002
-    n = [_substeps(k, dt) for k in range(508)]
+    n = [_substeps(k, dt, H) for k in range(508)]
     assert set(n) == {4, 5} and sum(n) == round(508 * H / dt)
     t_mj = np.cumsum([0] + n[:-1]) * dt
     assert np.abs(t_mj - np.arange(508) * H).max() <= dt / 2 + 1e-12
-    assert set(_substeps(k, H / 4) for k in range(100)) == {4}
+    assert set(_substeps(k, H / 4, H) for k in range(100)) == {4}
 
 
 def test_bad_settings_are_user_errors():
     robot, p = _design("dog-v2", None)
     with pytest.raises(ValidationError, match="integrator"):
-        validate(robot, p, duration=0.1, settings=Settings(integrator="leapfrog"))
-    with pytest.raises(ValidationError, match="task"):
-        validate(robot, p, duration=0.1, task="moonwalk")
+        _validate(robot, p, duration=0.1, settings=Settings(integrator="leapfrog"))
+    with pytest.raises(ConfigError, match="moonwalk"):
+        validate(problem(robot, steps=12), p, task="moonwalk")
 
 
 def _fake_result(rng, seconds=3.0):
@@ -138,8 +153,9 @@ def test_stride_integrands_are_the_metric_integrands(rng):
     assert s["t"][0] >= 1.5 - H  # after the velocity ramp (on the gait grid, to a step)
     # prepending a dummy step (metrics.py skips k = 0), the integrands' mean is the metric
     u, tau = res.traces.u[i - 1 : j], res.traces.tau[i - 1 : j]
-    for k in ("smav", "pq", "pzr"):
-        ref = float(mt.all_metrics(u, tau, topo.actuated_dofs)[k]) * len(tau) / (len(tau) - 1)
+    ctx = mt.Context(topo.actuated_dofs, None, H)
+    for k in mt.PAPER:
+        ref = float(mt.METRICS[k].value(SimpleNamespace(u=u, tau=tau), ctx)) * len(tau) / (len(tau) - 1)
         assert s[k].mean() == pytest.approx(ref, rel=1e-12)
     with pytest.raises(ValidationError, match="no whole stride"):
         stride_integrands(_fake_result(rng, seconds=1.8))
@@ -181,7 +197,7 @@ PAPER_PQ_LOOPS = "paper:V3-PQ: loop gaps up to 4.5 mm in hind swings (our simula
 def test_full_nominal_trot_in_mujoco(design):
     """The whole 508-step NOMINAL TROT (4.2 s) in MuJoCo without falling."""
     robot, p = _design(*design)
-    res = validate(robot, p)
+    res = _validate(robot, p)
     tk = res.tracking
     print(f"{robot.name} {design[1] or 'defaults'}: fell={res.fell} ({res.cause}); height err {tk['height_error_max_m']:.4f} m, "
           f"speed err {tk.get('stride_speed_error_max_m_s', float('nan')):.4f} m/s, loop gap {tk['loop_residual_max_m'] * 1e3:.3f} mm, "
@@ -198,7 +214,7 @@ def test_guide_keeps_the_parallelogram_branch():
     kp = [[7 + names.index(f"{leg}_K"), 7 + names.index(f"{leg}_P")] for leg in ("HL", "HR")]
     dev, runs = {}, {}
     for guides in (True, False):
-        res = runs[guides] = validate(robot, p, duration=BRANCH_CHECK, settings=Settings(tuning=ModelTuning(guides=guides)))
+        res = runs[guides] = _validate(robot, p, duration=BRANCH_CHECK, settings=Settings(tuning=ModelTuning(guides=guides)))
         q = res.traces.q
         dev[guides] = max(np.abs(q[:, i] + q[:, j]).max() for i, j in kp)
         if guides:
@@ -228,7 +244,7 @@ def test_cli_validate_and_stride_plot(tmp_path, capsys):
     assert main(["validate", "--robot", "dog-v2", "--duration", "0.3", "--save", str(tmp_path / "v2.npz"), "--json"]) == 0
     d = json.loads(capsys.readouterr().out)
     r = d["tasks"]["nominal-trot"]
-    assert not r["fell"] and set(r["metrics"]) == {"smav", "pq", "pzr"} and (tmp_path / "v2.npz").exists()
+    assert not r["fell"] and set(mt.PAPER) <= set(r["metrics"]) and (tmp_path / "v2.npz").exists()
     v3 = get_robot("dog-v3")
     files = []
     for name, robot, p in (("v2", "dog-v2", {}), ("paper_smav", "dog-v3", v3.presets["paper:V3-SMAV"])):
@@ -249,7 +265,7 @@ def _runs_all_tasks(robot, p, label, loop_tol=None):
     from legopt.sim.tasks import TASKS
 
     for task in TASKS:
-        res = validate(robot, p, task)
+        res = _validate(robot, p, task)
         assert not res.fell, f"{label} {task}: {res.cause}"
         assert res.tracking["height_error_max_m"] <= HEIGHT_TOL
         if loop_tol is not None:

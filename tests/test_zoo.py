@@ -14,6 +14,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from legopt import metrics as mt
 from legopt.cli import main
 from legopt.designs.robot_file import model_of
 from legopt.sim import tasks as tk
@@ -57,7 +58,9 @@ def test_zoo_robot_tracks_in_both_engines(robot, capsys):
     assert main(["evaluate", "--robot", str(robot), "--steps", STEPS, "--json"]) == 0
     ours = _json(capsys)
     assert ours["status"] == "tracked" and set(ours["tasks"]) == set(tk.TASKS)  # Table I's four
-    assert all(v > 0 for v in ours["weighted"].values())
+    assert all(ours["weighted"][k] > 0 for k in mt.PAPER)
+    # Table I holds a stand: its cost of transport is undefined, and says so
+    assert ours["weighted"]["cost_of_transport"] is None and "stand" in ours["weighted"]["cost_of_transport_reason"]
     assert main(["validate", "--robot", str(robot), "--task", "all", "--steps", STEPS, "--json"]) == 0
     mj = _json(capsys)
     assert mj["status"] == "tracked" and set(mj["tasks"]) == set(tk.TASKS)

@@ -1,22 +1,41 @@
-"""Performance measures of a rollout (paper §V-B, eq. 14–16), as time means (docs/design.md).
+"""Performance measures of a rollout (paper §V-B, eq. 14–16), as time means (docs/design.md), and
+the registry that names them: a new metric is one entry of METRICS.
 
 With π_k = u_k ∘ Sᵀτ_k the power tuple (only actuated joints contribute), over k = 1…N−1:
 
     SMAV = (1/N) Σ ‖τ_k‖²                    [N² m²]   minimised
     PQ   = (1/N) Σ (1ᵀπ_k)² − ‖π_k‖²          [W²]      maximised (its loss is −PQ)
     PZR  = (1/N) Σ 1ᵀ⌊π_k⌋⁺                   [W]       minimised
+    CoT  = h Σ 1ᵀ⌊π_k⌋⁺ / (m g |Δx|)          [1]       minimised (the positive work per weight and
+                                                        distance; undefined for a run that does not travel)
 
 The paper prints a factor h/N, but its Table II values and units are time averages.
+
+A metric sees a rollout's per-step records (`rec`: q, u, τ, contact, … with a leading step axis,
+sim.rollout.Trajectory or validate.loop.Trace) and the `Context` of the run: what it needs of the
+robot (its actuated joints, its mass) and of the time grid.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
-from typing import Callable
+from typing import Callable, NamedTuple
 
 import jax.numpy as jnp
 
 from .errors import ConfigError
+
+GRAVITY = 9.81  # m/s²
+MIN_TRAVEL = 1e-3  # m: a run that moves its base less than this has no cost of transport
+
+
+class Context(NamedTuple):
+    """What a metric knows of a run besides its records."""
+
+    actuated_dofs: tuple  # velocity index of each τ entry
+    mass: float  # the robot's total mass, kg (a JAX scalar inside a traced design)
+    h: float  # control step, s
 
 
 def power(u, tau, actuated_dofs):
@@ -24,17 +43,38 @@ def power(u, tau, actuated_dofs):
     return u[..., jnp.array(actuated_dofs)] * tau
 
 
-def _smav_integrand(u, tau, actuated_dofs):
-    return jnp.sum(tau**2, axis=-1)
+def mean(integrand):
+    """(1/N) Σ_{k=1}^{N−1} of a per-step integrand (the first step, the initial state, is skipped)."""
+    return jnp.sum(integrand[1:]) / integrand.shape[0]
 
 
-def _pq_integrand(u, tau, actuated_dofs):
-    pi = power(u, tau, actuated_dofs)
+def smav_integrand(rec, ctx: Context):
+    return jnp.sum(rec.tau**2, axis=-1)
+
+
+def pq_integrand(rec, ctx: Context):
+    pi = power(rec.u, rec.tau, ctx.actuated_dofs)
     return jnp.sum(pi, axis=-1) ** 2 - jnp.sum(pi**2, axis=-1)
 
 
-def _pzr_integrand(u, tau, actuated_dofs):
-    return jnp.sum(jnp.maximum(power(u, tau, actuated_dofs), 0.0), axis=-1)
+def pzr_integrand(rec, ctx: Context):
+    return jnp.sum(jnp.maximum(power(rec.u, rec.tau, ctx.actuated_dofs), 0.0), axis=-1)
+
+
+def travel(rec):
+    """How far the base moved forward (along x) over the run, m."""
+    return rec.q[-1, 0] - rec.q[0, 0]
+
+
+def cost_of_transport(rec, ctx: Context):
+    work = jnp.sum(jnp.maximum(power(rec.u, rec.tau, ctx.actuated_dofs), 0.0)) * ctx.h
+    d = jnp.abs(travel(rec))
+    # the safe denominator keeps the derivative of a run that stands finite (it is then not selected)
+    return jnp.where(d > MIN_TRAVEL, work / (ctx.mass * GRAVITY * jnp.maximum(d, MIN_TRAVEL)), jnp.nan)
+
+
+def _no_travel(rec) -> str:
+    return f"the base moved {float(travel(rec)) * 1e3:.1f} mm forward: no transport to divide by"
 
 
 @dataclass(frozen=True)
@@ -43,16 +83,28 @@ class Metric:
     label: str
     unit: str
     sense: float  # +1: minimised; −1: maximised (its loss is −value)
-    scale: float  # Dog V2's value in the paper's Table II, so that one barrier weight means the same push for every metric
-    integrand: Callable  # (u (N, nv), τ (N, nτ), actuated dofs) → (N,) per-step value; the metric is its mean
+    scale: float  # Dog V2's value (Table II's where it has one), so that one barrier weight means the same push for every metric
+    value: Callable  # (rec, Context) → the run's scalar value
+    integrand: Callable | None = None  # (rec, Context) → (N,) per step, where the value is its `mean` (the report plots it)
+    fmt: str = ".1f"  # how a table prints it
+    paper: bool = True  # one of the paper's Table II
+    undefined: Callable | None = None  # (rec) → why the value is not finite for this run (it can be, without a fault)
+    travels: bool = False  # defined only for a task that travels (an objective of it refuses one that stands)
 
 
-# A new metric is one entry here: the objective, the CLI's choices and the tables read this registry.
+def _mean_of(integrand) -> Callable:
+    return lambda rec, ctx: mean(integrand(rec, ctx))
+
+
+# A new metric is one entry here: the objective, the CLI's choices, the tables and the report read this registry.
 METRICS = {
-    "smav": Metric("smav", "SMAV", "N²m²", 1.0, 1000.0, _smav_integrand),
-    "pq": Metric("pq", "PQ", "W²", -1.0, 1000.0, _pq_integrand),
-    "pzr": Metric("pzr", "PZR", "W", 1.0, 25.0, _pzr_integrand),
+    "smav": Metric("smav", "SMAV", "N²m²", 1.0, 1000.0, _mean_of(smav_integrand), smav_integrand),
+    "pq": Metric("pq", "PQ", "W²", -1.0, 1000.0, _mean_of(pq_integrand), pq_integrand),
+    "pzr": Metric("pzr", "PZR", "W", 1.0, 25.0, _mean_of(pzr_integrand), pzr_integrand, fmt=".2f"),
+    "cost_of_transport": Metric("cost_of_transport", "CoT", "1", 1.0, 0.1, cost_of_transport, fmt=".3f",
+                                paper=False, undefined=_no_travel, travels=True),
 }
+PAPER = tuple(n for n, m in METRICS.items() if m.paper)  # the paper's Table II, in its order
 
 
 def metric(name: str) -> Metric:
@@ -62,45 +114,25 @@ def metric(name: str) -> Metric:
         raise ConfigError(f"unknown metric {name!r}; valid: {', '.join(METRICS)}") from None
 
 
-def integrands(u, tau, actuated_dofs) -> dict:
-    """Per-step integrands of every metric, (N,) each: each metric is the mean of its integrand."""
-    return {name: m.integrand(u, tau, actuated_dofs) for name, m in METRICS.items()}
+def values(rec, ctx: Context) -> dict:
+    """Every metric of one run, by name (JAX scalars)."""
+    return {name: m.value(rec, ctx) for name, m in METRICS.items()}
 
 
-def mean(integrand):
-    """(1/N) Σ_{k=1}^{N−1} of a per-step integrand (the first step, the initial state, is skipped)."""
-    return jnp.sum(integrand[1:]) / integrand.shape[0]
+def integrands(rec, ctx: Context) -> dict:
+    """Per-step integrands, (N,) each, of the metrics that are time means of one."""
+    return {name: m.integrand(rec, ctx) for name, m in METRICS.items() if m.integrand is not None}
 
 
-def value(name: str, u, tau, actuated_dofs):
-    return mean(metric(name).integrand(u, tau, actuated_dofs))
+def text(name: str, v) -> str:
+    """A metric's value as a table prints it ("–" where it is missing or undefined)."""
+    return format(v, METRICS[name].fmt) if v is not None and math.isfinite(v) else "–"
 
 
-def smav(tau):
-    return mean(_smav_integrand(None, tau, None))
-
-
-def pq(u, tau, actuated_dofs):
-    return value("pq", u, tau, actuated_dofs)
-
-
-def pzr(u, tau, actuated_dofs):
-    return value("pzr", u, tau, actuated_dofs)
-
-
-def all_metrics(u, tau, actuated_dofs) -> dict:
-    return {name: mean(v) for name, v in integrands(u, tau, actuated_dofs).items()}
-
-
-def loss(name: str, u, tau, actuated_dofs):
-    """The quantity to minimise for metric `name` (PQ is maximised)."""
-    return metric(name).sense * value(name, u, tau, actuated_dofs)
-
-
-def cost_of_transport(u, tau, actuated_dofs, mass, distance, h, gravity=9.81):
-    """Positive mechanical work per weight and distance travelled (nan when standing still)."""
-    work = jnp.sum(jnp.maximum(power(u, tau, actuated_dofs), 0.0)) * h
-    return jnp.where(jnp.abs(distance) > 1e-3, work / (mass * gravity * jnp.abs(distance)), jnp.nan)
+def line(values: dict) -> str:
+    """The metrics among `values` (name → value) as one line, `label value` each; an undefined one is left out."""
+    return "  ".join(f"{m.label} {text(k, values[k])}" for k, m in METRICS.items()
+                     if values.get(k) is not None and math.isfinite(values[k]))
 
 
 def peak_torque(tau):

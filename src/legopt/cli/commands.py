@@ -154,14 +154,16 @@ def simulate(args, outputs: Outputs) -> dict:
 
     from ..files import atomic
     from ..sim.evaluate import evaluate
+    from ..sim.problem import problem
 
     save = outputs.file(args.save, "--save") if args.save else None
     spec = _one_task(args, get_robot(args.robot))
     design = _design(args, (spec,))
-    task, steps = spec.name, tk.horizon((spec,), args.steps)
+    pb = problem(design.robot, (spec,), args.steps)
+    task, steps = spec.name, pb.steps
     warnings = _horizon_warnings(design.robot, (spec,), steps)
     with first_use(args.progress, f"{design.robot.name}: {task}, {steps} steps"):
-        res = evaluate(design.robot, design.p, steps=steps, tasks=(spec,))
+        res = evaluate(pb, design.p)
     traj = jax.tree_util.tree_map(lambda a: np.asarray(a[0]), res.pop("trajectories"))
     out = {"robot": design.robot.name, "task": task, "steps": steps, "params": design.params,
            **res["tasks"][task], "status_reason": res["status_reason"], "warnings": warnings}
@@ -195,13 +197,15 @@ def _one_task(args, robot):
 
 def evaluate(args, outputs: Outputs) -> dict:
     from ..sim.evaluate import evaluate as run
+    from ..sim.problem import problem
 
     tasks = _tasks(args)
     design = _design(args, tasks)
-    steps = tk.horizon(tasks, args.steps)
+    pb = problem(design.robot, tasks, args.steps)
+    steps = pb.steps
     warnings = _horizon_warnings(design.robot, tasks, steps)
     with first_use(args.progress, f"{design.robot.name}: {len(tasks)} tasks × {steps} steps"):
-        res = run(design.robot, design.p, steps=steps, tasks=tasks)
+        res = run(pb, design.p)
     res.pop("trajectories")
     return {**res, "warnings": warnings}
 
@@ -214,17 +218,17 @@ STIFF_KAPPA = 100.0
 
 
 def gradient(args, outputs: Outputs) -> dict:
-    from ..optimize.objective import FD_STEP, ObjectiveSpec, make_objective
+    from ..optimize.objective import FD_STEP, make_objective
+    from ..sim.problem import problem
 
     tasks = _tasks(args)
     design = _design(args, tasks)
-    spec = ObjectiveSpec(metric=args.metric, steps=tk.horizon(tasks, args.steps), tasks=tasks,
-                         gait=tk.gait_for(design.robot))
-    obj = make_objective(design.robot, spec, design.p, args.fix)
+    pb = problem(design.robot, tasks, args.steps)
+    obj = make_objective(pb, args.metric, design.p, args.fix)
     x = design.p[[design.robot.names.index(n) for n in obj.free]]
-    warnings = _horizon_warnings(design.robot, spec.tasks, spec.steps, spec.gait)
-    out = {"robot": design.robot.name, "metric": args.metric, "mode": args.mode, "steps": spec.steps,
-           "tasks": list(tk.names(spec.tasks)), "fixed": sorted(args.fix)}
+    warnings = _horizon_warnings(design.robot, pb.tasks, pb.steps, pb.gait)
+    out = {"robot": design.robot.name, "metric": args.metric, "mode": args.mode, "steps": pb.steps,
+           "tasks": list(pb.names), "fixed": sorted(args.fix)}
     t0 = time.perf_counter()
     if args.mode == "fd":
         step = args.fd_step or FD_STEP
@@ -350,9 +354,9 @@ def _multi_start(args, outputs: Outputs, extra: dict) -> dict:
     --out/start-01 …; starts.json keeps the starts (a resume redraws nothing) and the optima's spread."""
     from ..files import strict, write_text
     from ..optimize import run
-    from ..optimize.objective import make_objective
+    from ..optimize.objective import spec_objective
     from ..optimize.run_file import resolve
-    from ..optimize.starts import draw_starts, spread_of
+    from ..optimize.starts import Draw, draw_starts, spread_of
     from ..optimize.store import RunError, read_json
     from ..optimize.sweep import Job, run_sweep
 
@@ -378,9 +382,9 @@ def _multi_start(args, outputs: Outputs, extra: dict) -> dict:
         if folder.exists() and any(folder.iterdir()):
             raise RunError(f"{folder} already exists and is not empty; choose another --out")
         run.check(cfg)
-        obj = make_objective(cfg.robot, cfg.spec, cfg.p0, cfg.fixed)
+        obj = spec_objective(cfg.robot, cfg.spec, cfg.p0, cfg.fixed)
         with first_use(args.progress, f"{args.starts} starts drawn and screened in batched rollouts"):
-            starts, refused = draw_starts(obj, args.starts, args.start_method, args.seed, args.start_spread,
+            starts, refused = draw_starts(obj, args.starts, Draw(args.start_method, args.seed, args.start_spread),
                                           (cfg.options.max_loop_gap, cfg.options.max_stance_error))
         folder.mkdir(exist_ok=True)
         drawn = {"method": args.start_method, "seed": args.seed, "spread_parameter": args.start_spread}
@@ -521,10 +525,11 @@ def _design_file_label(path: str) -> str:
 
 
 def validate(args, outputs: Outputs) -> dict:
-    from ..validate.loop import Settings, horizon, save_npz
+    from ..sim.problem import problem
+    from ..validate.loop import Settings, save_npz
     from ..validate.loop import validate as run
 
-    steps = horizon(args.steps, args.duration)
+    steps = _steps(args)
     settings = Settings(dt=args.dt)
     if args.stride_plot:
         return _stride_plot(args, outputs, steps, settings)
@@ -534,15 +539,16 @@ def validate(args, outputs: Outputs) -> dict:
     robot = get_robot(args.robot)
     specs = tk.tasks(_tasks(args), robot) if args.task == "all" else (_one_task(args, robot),)
     design = _design(args, specs)
-    if args.steps is None and args.duration is None:
+    if steps is None:
         steps = tk.horizon(specs)
-    names = tuple(t.name for t in specs)
+    pb = problem(design.robot, specs, steps)
+    names = pb.names
     out = {"robot": design.robot.name, "params": design.params, "steps": steps, "tasks": {},
            "warnings": _horizon_warnings(design.robot, specs, steps)}
     for spec in specs:
         task = spec.name
         args.progress(f"MuJoCo: {design.robot.name}, {task}, {steps} steps")
-        r = run(design.robot, design.p, spec, steps=steps, settings=settings)
+        r = run(pb, design.p, task, settings)
         args.progress(f"  {'fell: ' + r.cause if r.fell else 'no fall'}; {r.wall_time_s:.1f} s")
         out["tasks"][task] = r.to_dict()
         if save:
@@ -551,8 +557,25 @@ def validate(args, outputs: Outputs) -> dict:
     return {**out, "status": "fell" if fell else "tracked", "status_reason": "; ".join(fell)}
 
 
+def _steps(args) -> int | None:
+    """validate's horizon: --steps or --duration (in control steps), checked; None: the tasks' own."""
+    from ..validate.model import ValidationError
+
+    steps, duration = args.steps, args.duration
+    if steps is not None and duration is not None:
+        raise ValidationError("give --steps or --duration, not both")
+    if duration is not None:
+        if isinstance(duration, bool) or not isinstance(duration, (int, float)) or not np.isfinite(duration):
+            raise ValidationError(f"duration must be a finite number of seconds, got {duration!r}")
+        steps = tk.steps_of(duration)
+        if steps < 1:
+            raise ValidationError(f"duration {duration} s is shorter than one control step ({tk.H} s)")
+    return steps
+
+
 def _stride_plot(args, outputs: Outputs, steps, settings) -> dict:
     from ..report.stride import stride_integrands, stride_plot
+    from ..sim.problem import problem
     from ..validate.loop import validate as run
     from ..validate.model import ValidationError
 
@@ -564,7 +587,8 @@ def _stride_plot(args, outputs: Outputs, steps, settings) -> dict:
         name = read_design_file(f).get("robot", given.name)
         robot = given if name == given.name else get_robot(name)
         designs.append((_design_file_label(f), load_design(robot, f)))
-    results = {label: run(d.robot, d.p, "nominal-trot", steps=steps, settings=settings) for label, d in designs}
+    nominal = "nominal-trot"  # the paper's Fig. 6 stride
+    results = {label: run(problem(d.robot, (nominal,), steps), d.p, nominal, settings) for label, d in designs}
     plotted, skipped = {}, {}
     for k, r in results.items():  # a design that fell before a whole stride is reported, not plotted
         try:

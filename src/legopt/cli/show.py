@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from .. import metrics as mt
+
 
 def _num(v, fmt: str, missing: str = "-") -> str:
     return missing if v is None else format(v, fmt)
@@ -51,13 +53,25 @@ def export(d: dict):
     print(f"wrote {d['out']} ({d['bytes']} bytes)")
 
 
-_HEADER = "  task              SMAV[N²m²]  PQ[W²]  PZR[W] τmax   dz[mm] rp[°]  dv[m/s] drift[mm] loop[m]  status"
+def _unit(m) -> str:
+    return "" if m.unit == "1" else f"[{m.unit}]"
+
+
+def _metric_heads() -> str:
+    return " ".join(f"{m.label + _unit(m):>10s}" for m in mt.METRICS.values())
+
+
+def _metric_cells(values: dict) -> str:
+    return " ".join(f"{mt.text(k, values.get(k)):>10s}" for k in mt.METRICS)
+
+
+_HEADER = f"  {'task':14s} {_metric_heads()} τmax   dz[mm] rp[°]  dv[m/s] drift[mm] loop[m]  status"
 
 
 def _tracking_row(name, d):
     m, tr = d["metrics"], d["tracking"]
     speed = _num(tr.get("stride_speed_error_max_m_s"), ".3f", "   - ")
-    print(f"  {name:14s} {m['smav']:9.1f} {m['pq']:9.1f} {m['pzr']:7.2f} {m['peak_torque_Nm']:6.1f} "
+    print(f"  {name:14s} {_metric_cells(m)} {m['peak_torque_Nm']:6.1f} "
           f"{tr['height_error_max_m'] * 1e3:7.2f} {tr['roll_pitch_max_deg']:6.2f} {speed:>6s} "
           f"{tr['stance_drift_max_m'] * 1e3:6.2f} {_num(tr['loop_residual_max_m'], '8.1e'):>8s}  {d['status']}")
     if tr.get("qp_failure"):
@@ -80,7 +94,8 @@ def evaluate(d: dict):
     for name, t in d["tasks"].items():
         _tracking_row(name, t)
     w = d["weighted"]
-    print(f"  weighted: SMAV {w['smav']:.1f} N²m², PQ {w['pq']:.1f} W², PZR {w['pzr']:.2f} W")
+    print("  weighted: " + ", ".join(f"{m.label} {mt.text(k, w.get(k))}{' ' + m.unit if m.unit != '1' else ''}"
+                                     for k, m in mt.METRICS.items()))
 
 
 def gradient(d: dict):
@@ -99,13 +114,13 @@ def gradient(d: dict):
 def optimize(d: dict):
     if "starts" in d:  # --starts K
         return optimize_starts(d)
-    print(f"{d['robot']} {d['metric'].upper()}: {d['status']} ({d['message']}) after {d['iterations']} iterations, "
+    print(f"{d['robot']} {mt.metric(d['metric']).label}: {d['status']} ({d['message']}) after {d['iterations']} iterations, "
           f"{d['evaluations']} evaluations ({d['rejected']} rejected), {d['elapsed_s']:.0f} s")
     for name in d["final"]["params"]:
         a, b = d["initial"]["params"][name], d["final"]["params"][name]
         print(f"  {name:4s} {a: .5f} → {b: .5f}" + ("" if name in d["free"] else "  (fixed)"))
-    for k in ("L", "smav", "pq", "pzr", "cond_max"):
-        print(f"  {k:8s} {d['initial'][k]: .6g} → {d['final'][k]: .6g}")
+    for k in ("L", *mt.METRICS, "cond_max"):
+        print(f"  {k:8s} {_num(d['initial'].get(k), ' .6g')} → {_num(d['final'].get(k), ' .6g')}")
 
 
 def table(d: dict, fmt: str = "text"):
@@ -125,15 +140,14 @@ def validate(d: dict):
             m = r["metrics"]
             fell = f"  FELL at {r['fall_time']:.2f} s: {r['cause']}" if r["fell"] else ""
             fell += "  (not plotted: no whole stride)" if k in d["skipped"] else ""
-            print(f"  {k:24s} SMAV {_num(m['smav'], '8.1f')}  PQ {_num(m['pq'], '8.1f')}  "
-                  f"PZR {_num(m['pzr'], '6.2f')}{fell}")
+            print(f"  {k:24s} {mt.line(m)}{fell}")
         return
     print(f"{d['robot']} in MuJoCo, {d['steps']} steps")
-    print(f"  {'task':16s} {'SMAV':>8s} {'PQ':>8s} {'PZR':>6s} {'dz[mm]':>7s} {'dv[m/s]':>7s} {'rp[°]':>6s} {'loop[mm]':>8s}")
+    print(f"  {'task':16s} {_metric_heads()} {'dz[mm]':>7s} {'dv[m/s]':>7s} {'rp[°]':>6s} {'loop[mm]':>8s}")
     for task, r in d["tasks"].items():
         m, tk = r["metrics"], r["tracking"]
         dz, loop = tk.get("height_error_max_m"), tk.get("loop_residual_max_m")
-        print(f"  {task:16s} {_num(m['smav'], '8.1f'):>8s} {_num(m['pq'], '8.1f'):>8s} {_num(m['pzr'], '6.2f'):>6s} "
+        print(f"  {task:16s} {_metric_cells(m)} "
               f"{_num(None if dz is None else dz * 1e3, '7.2f'):>7s} "
               f"{_num(tk.get('stride_speed_error_max_m_s'), '.3f'):>7s} {_num(tk.get('roll_pitch_max_deg'), '6.2f'):>6s} "
               f"{_num(None if loop is None else loop * 1e3, '8.3f'):>8s}  "
@@ -150,7 +164,7 @@ def report(d: dict):
 
 def optimize_starts(d: dict):
     print(f"{d['k']} starts ({d['method']}, seed {d['seed']}; refused and redrawn: {d['refused']['stance']} stances, "
-          f"{d['refused']['rollout']} rollouts), {d['metric'].upper()}:")
+          f"{d['refused']['rollout']} rollouts), {mt.metric(d['metric']).label}:")
     for s in d["starts"]:
         tail = (f"L {s['L0']:.6g} → {s['L']:.6g}  {s['run_status']} after {s['iterations']} iterations"
                 if "L" in s else s.get("error", ""))

@@ -24,7 +24,7 @@ import jax.numpy as jnp
 import numpy as np
 
 __all__ = [
-    "GaitConfig", "Reference", "trot_reference", "stance_time", "swing_time",
+    "GaitConfig", "Reference", "stance_time", "swing_time",
     "contact_schedule", "catmull_rom", "catmull_rom_padded",
     "BaseTarget", "base_reference", "raibert_foothold", "swing_trajectory",
     "PlannerState", "Targets", "planner_init", "plan",
@@ -102,14 +102,6 @@ def stance_time(spec: Reference):
 
 def swing_time(spec: Reference):
     return (1.0 - spec.duty_factor) * spec.stride_period
-
-
-def trot_reference(height=0.48, velocity=0.0, stepping=1.0, cfg: GaitConfig = GaitConfig(), **numbers) -> Reference:
-    """A Reference of `cfg`'s trot (tests and one-off calls; tasks go through `sim.tasks.reference`)."""
-    base = {"height": height, "velocity": velocity, "stepping": stepping, "lateral": 0.0, "yaw_rate": 0.0,
-            "stride_period": cfg.stride_period, "duty_factor": cfg.duty_factor, "phase_offsets": cfg.phase_offsets,
-            "swing_height": cfg.swing_height, "raibert_gain": cfg.raibert_gain, "bounce": 0.0, "wbc_scale": (1.0,) * 4}
-    return Reference(**{k: jnp.asarray(v, dtype=float) for k, v in {**base, **numbers}.items()})
 
 
 # --------------------------------------------------------------------------- schedule
@@ -352,18 +344,16 @@ def planner_init(feet_pos) -> PlannerState:
                         jnp.zeros(4, feet_pos.dtype))
 
 
-def plan(state: PlannerState, t, spec: Reference, cfg: GaitConfig, base_pos, base_vel,
-         hip_pos_world, feet_pos, base0, h: float):
+def plan(c, state: PlannerState, t, base_vel, hip_pos_world, feet_pos):
     """One planner step: ``(new_state, Targets)``.
 
-    state: PlannerState from the previous call (or planner_init); t: time, s;
-    base_pos (3,), base_vel (3,): measured base; hip_pos_world (4,3): measured hip
-    positions; feet_pos (4,3): measured feet; base0 (3,): initial base position
-    that anchors the open-loop base reference.  base_pos is accepted so the
-    interface carries the full measured base state, but the base reference is
-    deliberately open loop (a reference re-anchored at the measurement would let
-    tracking errors accumulate unpunished).  h: the control step the feet are
-    sampled at.
+    c: the step's settings (control.step.Controller: the task's reference `ref`, the `gait`,
+    `base0`, the initial base position that anchors the open-loop base reference, and the
+    control step `h` the feet are sampled at); state: PlannerState from the previous call (or
+    planner_init); t: time, s; base_vel (3,): measured base velocity; hip_pos_world (4,3):
+    measured hip positions; feet_pos (4,3): measured feet.  The base reference is
+    deliberately open loop (a reference re-anchored at the measured base position would
+    let tracking errors accumulate unpunished).
 
     Stance feet: target = where the foot touched down in x, y (recorded at the
     swing -> stance transition) and the ground height in z, zero velocity and
@@ -379,8 +369,8 @@ def plan(state: PlannerState, t, spec: Reference, cfg: GaitConfig, base_pos, bas
     the foot ran 4 mm ahead of, below, a descending swing) and lands on the foothold
     at the touchdown sample.
     """
-    del base_pos
-    base = base_reference(t, spec, cfg, base0)
+    spec, cfg, h = c.ref, c.gait, c.h
+    base = base_reference(t, spec, cfg, c.base0)
     contact, swing_phase = contact_schedule(t, spec, cfg)
 
     was_down, is_down = state.prev_contact > 0.5, contact > 0.5

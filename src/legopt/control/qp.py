@@ -72,6 +72,17 @@ class QPError(LegoptError, RuntimeError):
     """The QP solution did not converge (or is not finite)."""
 
 
+class QP(NamedTuple):
+    """min ½zᵀQz + cᵀz  s.t.  Az = b,  Gz ≤ l."""
+
+    Q: Array  # (n, n)
+    c: Array  # (n,)
+    A: Array  # (m, n)
+    b: Array  # (m,)
+    G: Array  # (p, n)
+    l: Array  # (p,)
+
+
 class QPSolution(NamedTuple):
     z: Array  # primal solution
     y: Array  # equality multipliers
@@ -125,9 +136,10 @@ def _solve_reduced(Q, G, f, r1, r2):
     return dz, dy
 
 
-def _newton(Q, G, f, s, nu, r_d, r_p, r_i, r_c=None):
+def _newton(Q, G, f, s, nu, r):
     """Newton step for  Q dz + Aᵀdy + Gᵀdnu = -r_d,  A dz = -r_p,
-    G dz + ds = -r_i,  nu∘ds + s∘dnu = -r_c  (r_c=None means 0)."""
+    G dz + ds = -r_i,  nu∘ds + s∘dnu = -r_c,  r = (r_d, r_p, r_i[, r_c]) (no r_c: 0)."""
+    r_d, r_p, r_i, r_c = (*r, None)[:4]
     t = (nu / s) * r_i
     if r_c is not None:
         t = t - r_c / s
@@ -150,14 +162,16 @@ def _mean(x):
     return jnp.sum(x) / max(x.shape[-1], 1)
 
 
-def _residuals(Q, c, A, b, G, l, z, y, nu, s, kappa):
+def _residuals(qp: QP, z, y, nu, s, kappa):
+    Q, c, A, b, G, l = qp
     inf = partial(jnp.max, initial=0.0)
     primal = jnp.maximum(inf(jnp.abs(A @ z - b)), inf(jnp.abs(G @ z + s - l)))
     dual = inf(jnp.abs(Q @ z + c + A.T @ y + G.T @ nu))
     return primal, dual, _mean(s * nu), inf(jnp.abs(s * nu - kappa))
 
 
-def _ipm(Q, c, A, b, G, l, iterations, kappa):
+def _ipm(qp: QP, iterations, kappa):
+    Q, c, A, b, G, l = qp
     p, dtype = G.shape[0], Q.dtype
     basis = _basis(Q, A, G)
     Z, GZ = basis.Z, basis.GZ
@@ -234,20 +248,20 @@ def _ipm(Q, c, A, b, G, l, iterations, kappa):
     k, _, w, nu, s = jax.lax.while_loop(lambda st: (st[0] < iterations) & ~st[1], body, state)
     z = zp + Z @ w
     y = solve_triangular(basis.R, basis.Y.T @ -(Q @ z + c + G.T @ nu))  # Aᵀy = −(Qz + c + Gᵀnu)
-    sol = QPSolution(z, y, nu, s, *_residuals(Q, c, A, b, G, l, z, y, nu, s, kappa), k.astype(dtype))
+    sol = QPSolution(z, y, nu, s, *_residuals(qp, z, y, nu, s, kappa), k.astype(dtype))
     return sol, basis
 
 
-@partial(jax.custom_jvp, nondiff_argnums=(6, 7))
-def _solve(Q, c, A, b, G, l, iterations, kappa):
-    return _ipm(Q, c, A, b, G, l, iterations, kappa)[0]
+@partial(jax.custom_jvp, nondiff_argnums=(1, 2))
+def _solve(qp: QP, iterations, kappa):
+    return _ipm(qp, iterations, kappa)[0]
 
 
 @_solve.defjvp
 def _solve_jvp(iterations, kappa, primals, tangents):
-    Q, c, A, b, G, l = primals
-    dQ, dc, dA, db, dG, dl = tangents
-    sol, basis = checkpoint_name(_ipm(Q, c, A, b, G, l, iterations, kappa), SOLUTION_NAME)
+    (qp,), ((dQ, dc, dA, db, dG, dl),) = primals, tangents
+    Q, c, A, b, G, l = qp
+    sol, basis = checkpoint_name(_ipm(qp, iterations, kappa), SOLUTION_NAME)
     z, y, nu, s = sol.z, sol.y, sol.nu, sol.s
 
     # Implicit function theorem: the linearised relaxed KKT system has the same
@@ -256,7 +270,7 @@ def _solve_jvp(iterations, kappa, primals, tangents):
     r_d = dQ @ z + dc + dA.T @ y + dG.T @ nu
     r_p = dA @ z - db
     r_i = dG @ z - dl
-    dz, dy, ds, dnu = _newton(Q, G, f, s, nu, r_d, r_p, r_i)
+    dz, dy, ds, dnu = _newton(Q, G, f, s, nu, (r_d, r_p, r_i))
     # Eliminating s and nu leaves a system far worse conditioned than the full
     # KKT matrix (W spans ~kappa/s² to nu²/kappa), costing ~1e-10 relative
     # accuracy at kappa = 1e-6; one step of iterative refinement on the full
@@ -265,14 +279,14 @@ def _solve_jvp(iterations, kappa, primals, tangents):
     e_p = r_p + A @ dz
     e_i = r_i + G @ dz + ds
     e_c = nu * ds + s * dnu
-    corr = _newton(Q, G, f, s, nu, e_d, e_p, e_i, e_c)
+    corr = _newton(Q, G, f, s, nu, (e_d, e_p, e_i, e_c))
     dz, dy, ds, dnu = (v + dv for v, dv in zip((dz, dy, ds, dnu), corr))
     zero = jnp.zeros_like(sol.primal_residual)  # diagnostics carry no derivative
     return sol, QPSolution(dz, dy, dnu, ds, zero, zero, zero, zero, zero)
 
 
 @partial(jax.jit, static_argnames=("iterations", "kappa"))
-def solve_qp(Q, c, A, b, G, l, *, iterations: int = 20, kappa: float = 1e-6) -> QPSolution:
+def solve_qp(qp: QP, *, iterations: int = 20, kappa: float = 1e-6) -> QPSolution:
     """Solve min ½zᵀQz + cᵀz s.t. Az = b, Gz ≤ l to the relaxed point s∘nu = kappa.
 
     Shapes: Q (n, n), c (n,), A (m, n), b (m,), G (p, n), l (p,); m or p may be 0.
@@ -287,12 +301,12 @@ def solve_qp(Q, c, A, b, G, l, *, iterations: int = 20, kappa: float = 1e-6) -> 
     derivatives of a failed (e.g. infeasible) solve are meaningless and may be
     non-finite.
     """
-    dtype = jnp.result_type(float, Q, c, A, b, G, l)
-    Q, c, A, b, G, l = (jnp.asarray(x, dtype) for x in (Q, c, A, b, G, l))
+    dtype = jnp.result_type(float, *qp)
+    Q, c, A, b, G, l = (jnp.asarray(x, dtype) for x in qp)
     # Only the symmetric part of Q defines the QP; the residuals and the
     # derivative w.r.t. Q must see the same matrix as the factorisation.
     Q = 0.5 * (Q + Q.T)
-    return _solve(Q, c, A, b, G, l, int(iterations), float(kappa))
+    return _solve(QP(Q, c, A, b, G, l), int(iterations), float(kappa))
 
 
 def converged(primal, dual, primal_tol: float = PRIMAL_TOL, dual_tol: float = DUAL_TOL):

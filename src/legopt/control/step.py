@@ -3,7 +3,8 @@ validation loop share.
 
 `Controller` bundles what the step needs besides the measured state (MJX's model pattern: a
 dataclass pytree, static structure plus arrays): the tree and the controller's settings as
-static fields, the design's geometry and the task's reference as arrays.
+static fields, the design's geometry and the task's reference as arrays. The planner and the
+WBC read their settings from it.
 """
 
 from __future__ import annotations
@@ -27,7 +28,7 @@ class Controller:
     gait: pl.GaitConfig  # static
     h: float  # static: the control period, s
     geom: Geometry
-    hips: jax.Array  # (4, 3) hip (HAA) joint positions in the base frame, per foot (Raibert footholds)
+    hips: jax.Array  # (n_feet, 3) hip (HAA) joint positions in the base frame, per foot (Raibert footholds)
     base0: jax.Array  # (3,) initial base position, the anchor of the open-loop base reference
     ref: pl.Reference
 
@@ -36,10 +37,12 @@ jax.tree_util.register_dataclass(Controller, data_fields=["geom", "hips", "base0
                                  meta_fields=["topo", "wbc", "gait", "h"])
 
 
-def controller(topo: Topology, geom: Geometry, wbc: WBCConfig, gait: pl.GaitConfig, h: float,
-               ref: pl.Reference, base0) -> Controller:
+def controller(problem, geom: Geometry, ref: pl.Reference, base0) -> Controller:
+    """The Controller of one task of `problem` (sim.problem.Problem: its robot's topology, WBC and
+    gait settings and step h) for the design of geometry `geom`, its base starting at base0."""
+    topo = problem.robot.topology
     hips = joint_positions(geom)[jnp.array(topo.hip_bodies)]
-    return Controller(topo, wbc, gait, h, geom, hips, jnp.asarray(base0), ref)
+    return Controller(topo, problem.wbc, problem.gait, problem.h, geom, hips, jnp.asarray(base0), ref)
 
 
 def control_step(c: Controller, q, u, t, ps: pl.PlannerState):
@@ -47,5 +50,5 @@ def control_step(c: Controller, q, u, t, ps: pl.PlannerState):
     D = dyn.dynamics(c.topo, c.geom, q, u)
     R = sp.quat_to_rot(q[3:7])
     hips = q[:3] + c.hips @ R.T
-    ps, tg = pl.plan(ps, t, c.ref, c.gait, q[:3], u[:3], hips, D.feet_pos, c.base0, c.h)
-    return D, tg, control(c.topo, c.geom, c.wbc, c.h, q, u, D, R, tg, c.ref.wbc_scale), ps
+    ps, tg = pl.plan(c, ps, t, u[:3], hips, D.feet_pos)
+    return D, tg, control(c, q, u, D, R, tg), ps

@@ -28,9 +28,8 @@ import jax.numpy as jnp
 
 from ..model import loops
 from ..model.dynamics import Dynamics
-from ..model.tree import Geometry, Topology
 from .planner import Targets
-from .qp import QPSolution, solve_qp
+from .qp import QP, QPSolution, solve_qp
 
 
 @dataclass(frozen=True)
@@ -81,15 +80,6 @@ class WBCConfig:
     qp_kappa: float = 1e-6
 
 
-class QPProblem(NamedTuple):
-    Q: jnp.ndarray
-    c: jnp.ndarray
-    A: jnp.ndarray
-    b: jnp.ndarray
-    G: jnp.ndarray
-    l: jnp.ndarray
-
-
 class WBCOutput(NamedTuple):
     udot: jnp.ndarray
     tau: jnp.ndarray
@@ -108,11 +98,11 @@ def _orientation_error(R, yaw):
     return 0.5 * jnp.array([E[2, 1], E[0, 2], E[1, 0]])
 
 
-def assemble(topo: Topology, geom: Geometry, cfg: WBCConfig, h: float, q, u, D: Dynamics, base_R, tg: Targets,
-             scale=None) -> QPProblem:
-    """The QP of one control step h at the measured state (q, u) (D: its dynamics; base_R: the base's rotation;
-    scale: factors on w_base_lin, w_base_ang, w_swing, w_torque, the task's `Reference.wbc_scale`)."""
-    scale = jnp.ones(4) if scale is None else scale
+def assemble(c, q, u, D: Dynamics, base_R, tg: Targets) -> QP:
+    """The QP of one control step at the measured state (q, u) (D: its dynamics; base_R: the base's
+    rotation; c: the step's control.step.Controller: its topology, geometry, WBCConfig, step h, and
+    the task reference's `wbc_scale`, factors on w_base_lin, w_base_ang, w_swing, w_torque)."""
+    topo, geom, cfg, h, scale = c.topo, c.geom, c.wbc, c.h, c.ref.wbc_scale
     w_lin, w_ang, w_sw, w_tau = (scale[i] * w for i, w in
                                  enumerate((cfg.w_base_lin, cfg.w_base_ang, cfg.w_swing, cfg.w_torque)))
     nv, nt, nl = topo.nv, topo.nu_act, 2 * len(topo.loops)
@@ -167,13 +157,12 @@ def assemble(topo: Topology, geom: Geometry, cfg: WBCConfig, h: float, q, u, D: 
     l_fr = jnp.repeat(1.0 - c_flag, 5)
     G = jnp.concatenate([G_tau, G_fr])
     l = jnp.concatenate([l_tau, l_fr])
-    return QPProblem(Q, cvec, A, b, G, l)
+    return QP(Q, cvec, A, b, G, l)
 
 
-def control(topo: Topology, geom: Geometry, cfg: WBCConfig, h: float, q, u, D: Dynamics, base_R, tg: Targets,
-            scale=None) -> WBCOutput:
-    qp = assemble(topo, geom, cfg, h, q, u, D, base_R, tg, scale)
-    sol = solve_qp(*qp, iterations=cfg.qp_iterations, kappa=cfg.qp_kappa)
-    nv, nt = topo.nv, topo.nu_act
+def control(c, q, u, D: Dynamics, base_R, tg: Targets) -> WBCOutput:
+    """The WBC's answer at the measured state: the QP of `assemble`, solved."""
+    sol = solve_qp(assemble(c, q, u, D, base_R, tg), iterations=c.wbc.qp_iterations, kappa=c.wbc.qp_kappa)
+    nv, nt = c.topo.nv, c.topo.nu_act
     z = sol.z
     return WBCOutput(z[:nv], z[nv : nv + nt], z[nv + nt : nv + nt + 12].reshape(4, 3), z[nv + nt + 12 :], sol)

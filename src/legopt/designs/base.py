@@ -96,9 +96,6 @@ class Robot:
                     f"parameter {par.name} = {v:g} {par.unit} is out of bounds [{par.lower:g}, {par.upper:g}] {par.unit}"
                 )
 
-    def geometry(self, p) -> Geometry:
-        return self.build(p)
-
     @property
     def mechanical(self) -> Robot:
         """The robot without its control parameters (itself where it has none)."""
@@ -147,9 +144,6 @@ class Design:
     @property
     def free(self) -> tuple[str, ...]:
         return tuple(n for n in self.robot.names if n not in self.fixed)
-
-    def to_json(self) -> dict:
-        return {"robot": self.robot.name, "params": self.params}
 
 
 def _jsonable(v) -> bool:

@@ -10,6 +10,7 @@ import dataclasses
 import math
 import os
 from dataclasses import dataclass
+from functools import cached_property
 from pathlib import Path
 
 import numpy as np
@@ -73,6 +74,11 @@ class RunConfig:
     fixed: tuple[str, ...] = ()
     options: Options = Options()
     init_name: str | None = None  # the preset or design file it started from
+
+    @cached_property
+    def problem(self):
+        """The Problem the spec poses for the robot (sim/problem.py)."""
+        return self.spec.problem(self.robot)
 
 
 def run_config(run: RunConfig, folder=None) -> dict:

@@ -22,6 +22,7 @@ from typing import Callable, NamedTuple
 import numpy as np
 from scipy.optimize import minimize as scipy_minimize
 
+from .. import metrics as mt
 from .config import Options
 from .journal import Journal
 
@@ -37,7 +38,7 @@ class Outcome(NamedTuple):
 def _summary(rec: dict) -> dict:
     aux = rec.get("aux", {})
     return {"params": rec["params"], "L": rec["L"],
-            **{k: aux.get(k) for k in ("smav", "pq", "pzr", "barrier", "cond_max")}}
+            **{k: aux.get(k) for k in (*mt.METRICS, "barrier", "cond_max")}}
 
 
 def projected_gradient(z, gz):
@@ -65,7 +66,7 @@ def _print_iteration(progress, it: dict, first_wall_s: float = 0.0):
     each = f", {(it['elapsed_s'] - first_wall_s) / (n - 1):.1f} s each" if n > 1 else ""
     step = "" if it.get("step_scaled") is None else f"  step {it['step_scaled']:.3g}"
     progress(f"  it {it['iter']:3d}  L {it['L']:.6g}  |proj g| {it['projected_grad_scaled_inf']:.2e}{step}  "
-             f"SMAV {it['smav']:.1f}  PQ {it['pq']:.1f}  PZR {it['pzr']:.2f}  κmax {it['cond_max']:.0f}  "
+             f"{mt.line(it)}  κmax {it['cond_max']:.0f}  "
              f"evals {n} ({it['rejected']} refused{each})  {it['elapsed_s']:.0f} s")
 
 

@@ -28,7 +28,7 @@ metric and every fixed subset — the six Table II runs of Dog V3 compile once.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from functools import cached_property, partial
 
 import jax
@@ -42,8 +42,10 @@ from ..control.wbc import WBCConfig
 from ..designs.base import Robot
 from ..errors import ConfigError, DesignError
 from ..sim import tasks as tk
+from ..sim.evaluate import context
 from ..sim.initial_state import initial_state, solve_initial_state
-from ..sim.rollout import check_horizon, simulate
+from ..sim.problem import Problem, problem
+from ..sim.rollout import check_horizon, simulate, simulate_all
 
 MODES = ("forward", "reverse", "fd")
 FD_STEP = 1e-5
@@ -97,40 +99,57 @@ class ObjectiveSpec:
         if not 1.0 <= self.cond_threshold < self.cond_max:
             raise ConfigError(f"need 1 ≤ cond_threshold < cond_max, got {self.cond_threshold:g} and {self.cond_max:g}")
 
+    def problem(self, robot: Robot) -> Problem:
+        """The Problem this spec poses for `robot` (its tasks at the robot's scale, weights, horizon,
+        gait and controller)."""
+        return problem(robot, self.tasks, self.steps, self.weights, self.gait, self.wbc)
+
+    @property
+    def condition_barrier(self) -> Barrier:
+        return Barrier(self.barrier, self.cond_threshold, self.cond_max, self.barrier_weight, self.barrier_delta)
+
+
+@dataclass(frozen=True)
+class Barrier:
+    """The closed chains' condition-number barrier of L (metrics.condition_barrier): static settings."""
+
+    on: bool = True
+    cond_threshold: float = 50.0
+    cond_max: float = 500.0
+    weight: float = 1.0  # μ, relative to the metric's scale
+    delta: float = 1e-3
+
 
 def task_weights(spec: ObjectiveSpec) -> tuple[float, ...]:
     """The weight of each of the spec's tasks in L (Table I's unless the spec sets its own)."""
     return tuple(map(float, spec.weights)) if spec.weights is not None else tk.weights(spec.tasks)
 
 
-def design_losses(robot: Robot, spec: ObjectiveSpec, p, guess, s0: bool = True):
-    """The loss of every metric, (L_smav, L_pq, L_pzr) (barrier included), and the parts, as pure JAX.
+def design_losses(problem: Problem, barrier: Barrier, p, guess, s0: bool = True):
+    """The loss of every metric (metrics.METRICS, barrier included) and the parts, as pure JAX.
 
-    One rollout serves all three metrics, so a Jacobian of this vector checks them at once.
+    One rollout serves all the metrics, so a Jacobian of this vector checks them at once.
     `s0=False` cuts the initial-state sensitivity (x0 treated as a constant): only for
     showing that eq. 9 matters.
     """
-    gait = tk.gait_for(robot) if spec.gait is None else spec.gait
-    x0 = None if s0 else jax.lax.stop_gradient(initial_state(robot, p, guess)[0])
-    check_horizon(robot.topology, spec.steps, len(spec.tasks))
-    sim = lambda ref: simulate(robot, p, guess, ref, spec.steps, spec.wbc, gait, x0=x0)  # noqa: E731
-    return losses_of(robot, spec, jax.vmap(sim)(tk.reference(spec.tasks, robot, gait, p, spec.wbc)))
+    x0 = None if s0 else jax.lax.stop_gradient(initial_state(problem.robot, p, guess)[0])
+    return losses_of(problem, barrier, simulate_all(problem, p, guess, x0), p)
 
 
-def losses_of(robot: Robot, spec: ObjectiveSpec, trajs):
-    """design_losses from the rollouts of the spec's tasks (Trajectory fields with a leading task axis)."""
-    topo = robot.topology
-    w = jnp.array(task_weights(spec))
+def losses_of(problem: Problem, barrier: Barrier, trajs, p):
+    """design_losses from the rollouts of the problem's tasks (Trajectory fields with a leading task axis)."""
+    topo = problem.robot.topology
+    w = jnp.array(problem.weights)
     w = w / jnp.sum(w)
     names = tuple(mt.METRICS)
-    per_task = jax.vmap(lambda u, tau: jnp.stack([mt.value(n, u, tau, topo.actuated_dofs) for n in names]))(
-        trajs.u, trajs.tau)
+    ctx = context(problem, p)
+    per_task = jax.vmap(lambda tr: jnp.stack([mt.METRICS[n].value(tr, ctx) for n in names]))(trajs)
     weighted = w @ per_task  # one entry per metric
-    barrier = jnp.zeros(())
-    if spec.barrier and topo.loops:
-        barrier = mt.condition_barrier(trajs.loop_cond, spec.cond_threshold, spec.cond_max,
-                                       spec.barrier_weight, spec.barrier_delta)
-    aux = {**dict(zip(names, weighted)), "barrier": barrier,  # × Metric.scale in L
+    cond = jnp.zeros(())
+    if barrier.on and topo.loops:
+        cond = mt.condition_barrier(trajs.loop_cond, barrier.cond_threshold, barrier.cond_max, barrier.weight,
+                                    barrier.delta)
+    aux = {**dict(zip(names, weighted)), "barrier": cond,  # × Metric.scale in L
            "cond_max": jnp.max(trajs.loop_cond, initial=0.0),
            # worst QP residuals over all steps and tasks: the optimizer rejects a non-converged rollout
            "qp_primal_max": jnp.max(trajs.qp_primal), "qp_dual_max": jnp.max(trajs.qp_dual),
@@ -138,27 +157,32 @@ def losses_of(robot: Robot, spec: ObjectiveSpec, trajs):
            "loop_residual_max": jnp.max(trajs.loop_residual),
            "joint_range_violation_max": jnp.max(trajs.range_violation),
            "stance_height_error_max": stance_height_error(trajs)}
-    sense = jnp.array([mt.METRICS[n].sense for n in names])
-    scale = jnp.array([mt.METRICS[n].scale for n in names])
-    return sense * weighted + scale * barrier, aux
+    return _senses() * weighted + _scales() * cond, aux
 
 
-def batch_losses(robot: Robot, spec: ObjectiveSpec, P, guesses):
+def _senses():
+    return jnp.array([m.sense for m in mt.METRICS.values()])
+
+
+def _scales():
+    return jnp.array([m.scale for m in mt.METRICS.values()])
+
+
+def batch_losses(problem: Problem, barrier: Barrier, P, guesses):
     """design_losses of B designs P (B, n_p) at once, as (B, n_metrics) losses and aux of (B,) arrays.
 
     The rollouts run on one flat vmap axis of the B·T (design, task) pairs: a vmap over designs of
     the vmap over tasks, under grad, crashes XLA's compiler (algebraic simplifier RET_CHECK, measured
     on jax 0.10; issue 19), and one axis is what batches best anyway.
     """
-    gait = tk.gait_for(robot) if spec.gait is None else spec.gait
-    B, T = P.shape[0], len(spec.tasks)
-    check_horizon(robot.topology, spec.steps, B * T)
-    refs = jax.vmap(lambda p: tk.reference(spec.tasks, robot, gait, p, spec.wbc))(P)  # (B, T, …): p sets control numbers
+    B, T = P.shape[0], len(problem.tasks)
+    check_horizon(problem.robot.topology, problem.steps, B * T)
+    refs = jax.vmap(problem.reference)(P)  # (B, T, …): p sets control numbers
     flat_refs = jax.tree_util.tree_map(lambda a: a.reshape(B * T, *a.shape[2:]), refs)  # pair i = (design i // T, task i % T)
-    trajs = jax.vmap(lambda p, g, ref: simulate(robot, p, g, ref, spec.steps, spec.wbc, gait))(
+    trajs = jax.vmap(lambda p, g, ref: simulate(problem, p, g, ref))(
         jnp.repeat(P, T, axis=0), jnp.repeat(guesses, T, axis=0), flat_refs)
     per_design = jax.tree_util.tree_map(lambda a: a.reshape(B, T, *a.shape[1:]), trajs)
-    return jax.vmap(lambda tr: losses_of(robot, spec, tr))(per_design)
+    return jax.vmap(lambda tr, p: losses_of(problem, barrier, tr, p))(per_design, P)
 
 
 def stance_height_error(trajs):
@@ -167,63 +191,60 @@ def stance_height_error(trajs):
     return jnp.max(jnp.where(trajs.contact > 0.5, jnp.abs(z - z[..., :1, :]), 0.0))
 
 
-def design_loss(robot: Robot, spec: ObjectiveSpec, p, guess, s0: bool = True):
-    """L(p) of spec.metric and its parts (weighted metrics, barrier)."""
-    losses, aux = design_losses(robot, spec, p, guess, s0)
-    return losses[list(mt.METRICS).index(spec.metric)], aux
-
-
 def metric_weights(metric: str):
     """One-hot weight selecting `metric`'s loss from the vector of design_losses."""
-    return jnp.asarray(np.eye(len(mt.METRICS))[list(mt.METRICS).index(metric)])
+    return jnp.asarray(np.eye(len(mt.METRICS))[list(mt.METRICS).index(mt.metric(metric).name)])
 
 
-# Compiled once per robot and spec (JAX's own cache, keyed on the static arguments); spec.metric is
-# normalised away by the caller and w selects the metric at run time, so the six Table II runs of
-# Dog V3 compile once.
-def _weighted(robot, spec, p, w, guess):
-    losses, aux = design_losses(robot, spec, p, guess)
-    return w @ losses, aux
+def select(losses, w):
+    """w @ losses for a one-hot w, where a metric the run leaves undefined (NaN: a stand's cost of
+    transport) does not spill into the chosen one."""
+    return jnp.where(w > 0, losses, 0.0) @ w
 
 
-_value = jax.jit(_weighted, static_argnums=(0, 1))
-_value_and_grad = jax.jit(jax.value_and_grad(_weighted, argnums=2, has_aux=True), static_argnums=(0, 1))
+# Compiled once per problem structure and barrier (JAX's own cache: the Problem's static fields and
+# the barrier are its key); w selects the metric at run time, so the six Table II runs of Dog V3
+# compile once.
+def _weighted(problem, barrier, p, w, guess):
+    losses, aux = design_losses(problem, barrier, p, guess)
+    return select(losses, w), aux
 
 
-def _part_weighted(robot, spec, p, w, guess, parts):
+_value = jax.jit(_weighted, static_argnums=(1,))
+_value_and_grad = jax.jit(jax.value_and_grad(_weighted, argnums=2, has_aux=True), static_argnums=(1,))
+
+
+def _part_weighted(problem, barrier, p, w, guess, parts):
     # a share of L: parts = (a, b) scale the weighted metrics and the barrier of these tasks, so
     # that shares over a partition of the tasks sum to L (optimize/split.py)
-    _, aux = design_losses(robot, spec, p, guess)
-    names = tuple(mt.METRICS)
-    sense = jnp.array([mt.METRICS[n].sense for n in names])
-    scale = jnp.array([mt.METRICS[n].scale for n in names])
-    weighted = jnp.stack([aux[n] for n in names])
-    return w @ (parts[0] * sense * weighted + parts[1] * scale * aux["barrier"]), aux
+    _, aux = design_losses(problem, barrier, p, guess)
+    weighted = jnp.stack([aux[n] for n in mt.METRICS])
+    return select(parts[0] * _senses() * weighted + parts[1] * _scales() * aux["barrier"], w), aux
 
 
-_part_value_and_grad = jax.jit(jax.value_and_grad(_part_weighted, argnums=2, has_aux=True), static_argnums=(0, 1))
+_part_value_and_grad = jax.jit(jax.value_and_grad(_part_weighted, argnums=2, has_aux=True), static_argnums=(1,))
 
 
-def _batch_weighted(robot, spec, P, w, guesses):
-    losses, aux = batch_losses(robot, spec, P, guesses)
-    return losses @ w, aux
+def _batch_weighted(problem, barrier, P, w, guesses):
+    losses, aux = batch_losses(problem, barrier, P, guesses)
+    return jax.vmap(select, (0, None))(losses, w), aux
 
 
-def _batch_summed(robot, spec, P, w, guesses):
+def _batch_summed(problem, barrier, P, w, guesses):
     # the designs are independent, so the gradient of the sum holds each design's own gradient
-    values, aux = _batch_weighted(robot, spec, P, w, guesses)
+    values, aux = _batch_weighted(problem, barrier, P, w, guesses)
     return jnp.sum(values), (values, aux)
 
 
-_batch_value = jax.jit(_batch_weighted, static_argnums=(0, 1))
-_batch_value_and_grad = jax.jit(jax.value_and_grad(_batch_summed, argnums=2, has_aux=True), static_argnums=(0, 1))
+_batch_value = jax.jit(_batch_weighted, static_argnums=(1,))
+_batch_value_and_grad = jax.jit(jax.value_and_grad(_batch_summed, argnums=2, has_aux=True), static_argnums=(1,))
 
 
-@partial(jax.jit, static_argnums=(0, 1))
-def _forward(robot, spec, x, base, idx, w, guess):
+@partial(jax.jit, static_argnums=(1,))
+def _forward(problem, barrier, x, base, idx, w, guess):
     # the loss rides along as aux, so the primal is computed once beside the n_free tangents
     def fx(x):
-        val, aux = _weighted(robot, spec, base.at[idx].set(x), w, guess)
+        val, aux = _weighted(problem, barrier, base.at[idx].set(x), w, guess)
         return val, (val, aux)
 
     g, (val, aux) = jax.jacfwd(fx, has_aux=True)(x)
@@ -232,12 +253,17 @@ def _forward(robot, spec, x, base, idx, w, guess):
 
 @dataclass(frozen=True, eq=False)
 class Objective:
-    """L restricted to the free parameters of a design."""
+    """L of `metric` on `problem`, restricted to the free parameters of a design."""
 
-    robot: Robot
-    spec: ObjectiveSpec
+    problem: Problem
+    metric: str
+    barrier: Barrier
     base: np.ndarray  # full parameter vector holding the fixed values
     fixed: frozenset = frozenset()
+
+    @property
+    def robot(self) -> Robot:
+        return self.problem.robot
 
     @property
     def free(self) -> tuple[str, ...]:
@@ -252,12 +278,8 @@ class Objective:
         return jnp.asarray(self.base, dtype=float).at[self._free_idx].set(x)
 
     @cached_property
-    def _spec(self):
-        return replace(self.spec, metric=next(iter(mt.METRICS)))
-
-    @cached_property
     def _w(self):
-        return metric_weights(self.spec.metric)
+        return metric_weights(self.metric)
 
     def guess(self, x):
         """Host side: check the design (bounds, closure, assembly mode) and return Newton's start."""
@@ -266,7 +288,7 @@ class Objective:
         return jnp.asarray(self.robot.initial_guess(p))
 
     def value(self, x) -> tuple[float, dict]:
-        val, aux = _value(self.robot, self._spec, self.full(jnp.asarray(x, dtype=float)), self._w, self.guess(x))
+        val, aux = _value(self.problem, self.barrier, self.full(jnp.asarray(x, dtype=float)), self._w, self.guess(x))
         return float(val), {k: float(v) for k, v in aux.items()}
 
     def fd_gradient(self, x, step: float = FD_STEP):
@@ -306,10 +328,10 @@ class Objective:
         """(L, aux, dL/dx) with dL/dx over the free parameters, in the given mode."""
         x = np.asarray(x, dtype=float)
         if mode == "reverse":  # the adjoint costs the same for all n_p: differentiate the full vector
-            (val, aux), g = _value_and_grad(self.robot, self._spec, self.full(jnp.asarray(x)), self._w, self.guess(x))
+            (val, aux), g = _value_and_grad(self.problem, self.barrier, self.full(jnp.asarray(x)), self._w, self.guess(x))
             g = np.asarray(g)[self._free_idx]
         elif mode == "forward":
-            (val, aux), g = _forward(self.robot, self._spec, jnp.asarray(x), jnp.asarray(self.base, dtype=float),
+            (val, aux), g = _forward(self.problem, self.barrier, jnp.asarray(x), jnp.asarray(self.base, dtype=float),
                                      jnp.asarray(self._free_idx), self._w, self.guess(x))
         elif mode == "fd":
             return self.fd_gradient(x)[:3]
@@ -339,17 +361,17 @@ class Objective:
         P, G = np.stack([r[0] for r in rows]), np.stack([r[1] for r in rows])
         # At most MAX_ROLLOUTS (design, task) pairs a call (XLA:CPU deadlocks on large ones: see MAX_ROLLOUTS);
         # a longer batch goes in chunks of one size (the last padded), so it compiles once.
-        T = len(self._spec.tasks)
+        T = len(self.problem.tasks)
         size = len(X) if len(X) * T <= MAX_ROLLOUTS else max(1, MAX_ROLLOUTS // T)
         parts = []
         for i in range(0, len(X), size):
             pad = max(0, i + size - len(X))
             Pc, Gc = (np.concatenate([A[i:i + size], np.repeat(A[:1], pad, axis=0)]) for A in (P, G))
             if grad:
-                (_, (v, a)), g = _batch_value_and_grad(self.robot, self._spec, jnp.asarray(Pc), self._w, jnp.asarray(Gc))
+                (_, (v, a)), g = _batch_value_and_grad(self.problem, self.barrier, jnp.asarray(Pc), self._w, jnp.asarray(Gc))
                 g = np.asarray(g)[:, self._free_idx]
             else:
-                (v, a), g = _batch_value(self.robot, self._spec, jnp.asarray(Pc), self._w, jnp.asarray(Gc)), None
+                (v, a), g = _batch_value(self.problem, self.barrier, jnp.asarray(Pc), self._w, jnp.asarray(Gc)), None
             n = size - pad
             parts.append((np.asarray(v)[:n], {k: np.asarray(x)[:n] for k, x in a.items()}, None if g is None else g[:n]))
         vals = np.concatenate([pt[0] for pt in parts])
@@ -368,11 +390,23 @@ class Objective:
         return out
 
 
-def make_objective(robot: Robot, spec: ObjectiveSpec, p, fixed=()) -> Objective:
+def make_objective(problem: Problem, metric: str, p, fixed=(), barrier: Barrier = Barrier()) -> Objective:
+    """The Objective of `metric` on `problem` from design p, the parameters `fixed` held at p's values."""
+    robot = problem.robot
     fixed = frozenset(fixed)
+    m = mt.metric(metric)
+    still = [t.name for t in problem.tasks if m.travels and not (t.speed or t.lateral_speed)]
+    if still:
+        raise ConfigError(f"metric {metric} is not defined for a task that does not travel: {', '.join(still)} "
+                          f"(speed 0); optimize it over tasks that move")
     unknown = sorted(fixed - set(robot.names))
     if unknown:
         raise DesignError(f"cannot fix unknown parameter(s) {', '.join(unknown)}; valid: {', '.join(robot.names)}")
     if fixed >= set(robot.names):
         raise DesignError(f"every parameter of {robot.name} is fixed ({', '.join(robot.names)}): nothing to optimize")
-    return Objective(robot, spec, np.asarray(p, dtype=float), fixed)
+    return Objective(problem, metric, barrier, np.asarray(p, dtype=float), fixed)
+
+
+def spec_objective(robot: Robot, spec: ObjectiveSpec, p, fixed=()) -> Objective:
+    """The Objective a run's ObjectiveSpec (its config.json record) describes for `robot`."""
+    return make_objective(spec.problem(robot), spec.metric, p, fixed, spec.condition_barrier)

@@ -14,7 +14,7 @@ import numpy as np
 
 from ..errors import LegoptError
 from ..export import export_design
-from ..progress import first_use
+from ..progress import first_use, silent
 from ..sim.initial_state import solve_initial_state
 from ..sim.rollout import check_horizon
 from ..sim.tasks import gait_for, horizon_problem
@@ -22,7 +22,7 @@ from ..sim.tasks import names as task_names
 from .config import RunConfig, load_config, run_config
 from .journal import Journal
 from .lbfgs import _iteration_record, _print_iteration, _projected_inf, _summary, run
-from .objective import make_objective
+from .objective import spec_objective
 from .store import RunError, RunStore
 
 
@@ -35,7 +35,7 @@ def check(cfg: RunConfig, objective=None):
     set, the horizon, a linkage that cannot close. Returns the objective."""
     cfg.robot.check_bounds(cfg.p0)
     check_horizon(cfg.robot.topology, cfg.spec.steps, len(cfg.spec.tasks))
-    obj = objective if objective is not None else make_objective(cfg.robot, cfg.spec, cfg.p0, cfg.fixed)
+    obj = objective if objective is not None else spec_objective(cfg.robot, cfg.spec, cfg.p0, cfg.fixed)
     why = horizon_problem(cfg.spec.tasks, cfg.spec.steps, cfg.spec.gait or gait_for(cfg.robot), robot=cfg.robot)
     if why:
         raise OptimizationError(f"{why}; optimize over more steps, or over --tasks stand")
@@ -43,7 +43,7 @@ def check(cfg: RunConfig, objective=None):
     return obj
 
 
-def optimize(store: RunStore, progress=print, objective=None) -> dict:
+def optimize(store: RunStore, progress=silent, objective=None) -> dict:
     """Run (or resume) the optimization of a run folder to its end; returns result.json's content."""
     if store.result is not None:
         progress(f"{store.path}: already finished ({store.result['status']})")
@@ -55,7 +55,7 @@ def optimize(store: RunStore, progress=print, objective=None) -> dict:
 
 def _optimize(store: RunStore, progress, objective) -> dict:
     cfg = load_config(store.config, str(store.path / "config.json"))
-    obj = objective if objective is not None else make_objective(cfg.robot, cfg.spec, cfg.p0, cfg.fixed)
+    obj = objective if objective is not None else spec_objective(cfg.robot, cfg.spec, cfg.p0, cfg.fixed)
     if objective is None and cfg.options.task_workers > 1:
         from .split import SplitObjective
 
@@ -120,7 +120,7 @@ def _run(store: RunStore, cfg, obj, progress) -> dict:
     return result
 
 
-def start(out, cfg: RunConfig, progress=print, objective=None) -> dict:
+def start(out, cfg: RunConfig, progress=silent, objective=None) -> dict:
     """Create the run folder `out` and optimize.
 
     Everything that can refuse the run (`check`) does so before the folder exists; a run that fails

@@ -41,26 +41,21 @@ def groups(tasks, n: int) -> list[tuple[str, ...]]:
     return out
 
 
-def _worker(conn, robot_key, spec, tasks, parts):
+def _worker(conn, share, barrier, metric, parts):
     import jax.numpy as jnp
 
     import legopt  # noqa: F401  (x64, the compile cache)
-    from dataclasses import replace
 
-    from ..designs import from_key
-    from .objective import _part_value_and_grad, metric_weights, task_weights
+    from .objective import _part_value_and_grad, metric_weights
 
-    robot = from_key(robot_key)
-    weights = dict(zip(spec.tasks, task_weights(spec)))
-    sub = replace(spec, metric=next(iter(mt.METRICS)), tasks=tasks, weights=tuple(weights[t] for t in tasks))
-    w = metric_weights(spec.metric)
+    w = metric_weights(metric)
     while True:
         msg = conn.recv()
         if msg is None:
             return
         p, guess = msg
         try:
-            (val, aux), g = _part_value_and_grad(robot, sub, jnp.asarray(p), w, jnp.asarray(guess),
+            (val, aux), g = _part_value_and_grad(share, barrier, jnp.asarray(p), w, jnp.asarray(guess),
                                                  jnp.asarray(parts))
             conn.send((float(val), {k: float(v) for k, v in aux.items()}, np.asarray(g)))
         except Exception as e:  # noqa: BLE001  (sent back: the caller raises it)
@@ -99,21 +94,18 @@ def _stop(conns, procs):
 class TaskSplit:
     """L, aux and ∇L (full parameter vector) of a design, its tasks split over `n` worker processes."""
 
-    def __init__(self, robot, spec, n: int = 2):
-        from ..designs import robot_key
-        from .objective import task_weights
-
-        self.spec = spec
-        weights = dict(zip(spec.tasks, task_weights(spec)))
-        W, T = sum(weights.values()), len(spec.tasks)
-        self.groups = groups(spec.tasks, n)
+    def __init__(self, obj, n: int = 2):
+        problem = obj.problem
+        weights = dict(zip(problem.names, problem.weights))
+        W, T = sum(weights.values()), len(problem.tasks)
+        self.groups = groups(problem.names, n)
         self.shares = [(sum(weights[t] for t in g) / W, len(g) / T) for g in self.groups]
         ctx = mp.get_context("spawn")  # a forked child would inherit XLA's threads mid-flight
         self.conns, self.procs = [], []
         for g, parts in zip(self.groups, self.shares):
             a, b = ctx.Pipe()
             proc = ctx.Process(target=workers.run, daemon=True, args=(
-                os.getpid(), b, f"{__name__}:_worker", pickle.dumps((robot_key(robot), spec, g, parts))))
+                os.getpid(), b, f"{__name__}:_worker", pickle.dumps((problem.subset(g), obj.barrier, obj.metric, parts))))
             proc.start()
             b.close()  # the child's end: with it closed here, a worker that dies is an EOFError, not a hang
             self.conns.append(a)
@@ -138,7 +130,7 @@ class SplitObjective:
     objective's own): what the journal calls when `Options.task_workers` > 1."""
 
     def __init__(self, obj, n: int):
-        self.obj, self.pool = obj, TaskSplit(obj.robot, obj.spec, n)
+        self.obj, self.pool = obj, TaskSplit(obj, n)
 
     def __getattr__(self, name):
         return getattr(self.obj, name)
@@ -155,14 +147,13 @@ class SplitObjective:
         self.pool.close()
 
 
-def _many_worker(conn, robot_key, spec, base, fixed):
+def _many_worker(conn, problem, metric, barrier, base, fixed):
     import legopt  # noqa: F401  (x64, the compile cache)
 
-    from ..designs import from_key
     from .objective import make_objective
 
     try:
-        obj = make_objective(from_key(robot_key), spec, base, fixed)
+        obj = make_objective(problem, metric, base, fixed, barrier)
     except Exception as e:  # noqa: BLE001  (the answer to every request: the caller raises it)
         obj = e
     while True:
@@ -185,8 +176,6 @@ class DesignPool:
     the second core idle."""
 
     def __init__(self, obj, n: int = 2):
-        from ..designs import robot_key
-
         self.obj = obj
         ctx = mp.get_context("spawn")  # a forked child would inherit XLA's threads mid-flight
         self.conns, self.procs = [], []
@@ -194,7 +183,7 @@ class DesignPool:
             a, b = ctx.Pipe()
             proc = ctx.Process(target=workers.run, daemon=True, args=(
                 os.getpid(), b, f"{__name__}:_many_worker",
-                pickle.dumps((robot_key(obj.robot), obj.spec, np.asarray(obj.base), obj.fixed))))
+                pickle.dumps((obj.problem, obj.metric, obj.barrier, np.asarray(obj.base), obj.fixed))))
             proc.start()
             b.close()
             self.conns.append(a)

@@ -10,6 +10,8 @@ or that the controller did not carry out (the journal's rules), so no start is w
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from ..errors import InfeasibleDesignError, LegoptError
@@ -22,10 +24,20 @@ class StartsError(LegoptError):
     """No K feasible starts could be drawn."""
 
 
-def _draw(robot, free_idx, base, n, method, spread, rng):
+@dataclass(frozen=True)
+class Draw:
+    """How starts are drawn: a Latin hypercube ("lhs") or a perturbation ("perturb") of `spread` × each range."""
+
+    method: str = "lhs"
+    seed: int = 0
+    spread: float = 0.1
+
+
+def _draw(robot, free_idx, base, n, draw: Draw, rng):
     lo, hi = robot.bounds()
     P = np.repeat(base[None], n, axis=0)
-    if method == "lhs":
+    spread = draw.spread
+    if draw.method == "lhs":
         from scipy.stats import qmc
 
         u = qmc.LatinHypercube(d=len(free_idx), seed=rng).random(n)
@@ -36,20 +48,19 @@ def _draw(robot, free_idx, base, n, method, spread, rng):
     return P
 
 
-def draw_starts(obj, k: int, method: str = "lhs", seed: int = 0, spread: float = 0.1, limits=(1e-4, 1e-4),
-                max_rounds: int = 20) -> tuple[np.ndarray, dict]:
+def draw_starts(obj, k: int, draw: Draw = Draw(), limits=(1e-4, 1e-4), max_rounds: int = 20) -> tuple[np.ndarray, dict]:
     """K full parameter vectors the model accepts, for the objective `obj` (its robot, spec and
     fixed set; `obj.base` is the design perturbed), and how many draws were refused and why."""
     from ..sim.initial_state import solve_initial_state
 
-    if method not in METHODS:
-        raise StartsError(f"unknown start method {method!r}; valid: {', '.join(METHODS)}")
-    robot, rng = obj.robot, np.random.default_rng(seed)
+    if draw.method not in METHODS:
+        raise StartsError(f"unknown start method {draw.method!r}; valid: {', '.join(METHODS)}")
+    robot, rng = obj.robot, np.random.default_rng(draw.seed)
     free_idx = np.array([robot.names.index(n) for n in obj.free])
     starts, refused = [], {"stance": 0, "rollout": 0}
     for _ in range(max_rounds):
         cands = []
-        for p in _draw(robot, free_idx, np.asarray(obj.base, dtype=float), 2 * (k - len(starts)), method, spread, rng):
+        for p in _draw(robot, free_idx, np.asarray(obj.base, dtype=float), 2 * (k - len(starts)), draw, rng):
             try:
                 solve_initial_state(robot, p)
                 cands.append(p)

@@ -32,12 +32,10 @@ def _uri(png: bytes) -> str:
     return "data:image/png;base64," + base64.b64encode(png).decode()
 
 
-def _weighted(per_task: dict, spec) -> dict:
+def _weighted(per_task: dict, problem) -> dict:
     """The run's weighted mean of each metric over its tasks (None if a task's figure is missing)."""
-    from ..optimize.objective import task_weights
-
-    names = tk.names(spec.tasks)
-    w = dict(zip(names, task_weights(spec)))
+    names = problem.names
+    w = dict(zip(names, problem.weights))
     out = {}
     for k in mt.METRICS:
         vals = [per_task.get(n, {}).get(k) for n in names]
@@ -60,36 +58,32 @@ class _Design:
 def _legopt(view: RunView, d: _Design, progress, first: bool):
     from ..sim.evaluate import evaluate
 
-    cfg = view.config
-    spec = cfg.spec
-    what = f"{view.name}, {d.role} design: our simulator, {len(spec.tasks)} tasks × {spec.steps} steps"
+    problem = view.problem
+    what = f"{view.name}, {d.role} design: our simulator, {len(problem.tasks)} tasks × {problem.steps} steps"
     try:
         if first:
             with first_use(progress, what):
-                res = evaluate(cfg.robot, d.p, spec.steps, spec.tasks, spec.wbc, spec.gait)
+                res = evaluate(problem, d.p)
         else:
             progress(what)
-            res = evaluate(cfg.robot, d.p, spec.steps, spec.tasks, spec.wbc, spec.gait)
+            res = evaluate(problem, d.p)
     except LegoptError as e:
         d.missing.append(f"our simulator could not run the {d.role} design: {e}")
         return
     trajs = res.pop("trajectories")
-    for i, task in enumerate(tk.names(spec.tasks)):
+    for i, task in enumerate(problem.names):
         d.records["legopt"][task] = jax.tree_util.tree_map(lambda a: np.asarray(a[i]), trajs)
         d.metrics["legopt"][task] = {k: res["tasks"][task]["metrics"][k] for k in mt.METRICS}
         d.tracking["legopt"][task] = res["tasks"][task]["tracking"]
 
 
 def _mujoco(view: RunView, d: _Design, progress):
-    from ..validate.loop import Settings, validate
+    from ..validate.loop import validate
 
-    cfg = view.config
-    settings = Settings(wbc=cfg.spec.wbc, gait=cfg.spec.gait)
-    for item in cfg.spec.tasks:
-        task = tk.task(item).name
+    for task in view.problem.names:
         progress(f"{view.name}, {d.role} design: MuJoCo, {task}")
         try:
-            r = validate(cfg.robot, d.p, item, steps=cfg.spec.steps, settings=settings)
+            r = validate(view.problem, d.p, task)
         except LegoptError as e:
             d.missing.append(f"MuJoCo could not run the {d.role} design on {task}: {e}")
             continue
@@ -108,7 +102,7 @@ def _stride(view: RunView, designs) -> bytes | None:
 
     if "nominal-trot" not in tk.names(view.config.spec.tasks):
         return None
-    gait = view.config.spec.gait or tk.gait_for(view.config.robot)
+    gait = view.problem.gait
     data = {}
     for d in designs:
         for e in ENGINES:
@@ -153,7 +147,7 @@ def _comparison(view: RunView, designs) -> dict:
     for par in robot.parameters:
         vals = [float(d.p[robot.names.index(par.name)]) for d in designs]
         rows.append({"quantity": par.name, "unit": par.unit, "fixed": par.name in view.config.fixed, "values": vals})
-    weighted = {e: [_weighted(d.metrics[e], spec) for d in designs] for e in ENGINES}
+    weighted = {e: [_weighted(d.metrics[e], view.problem) for d in designs] for e in ENGINES}
     for e in ENGINES:
         for k, m in mt.METRICS.items():
             rows.append({"quantity": f"{m.label}, {e}", "unit": m.unit, "metric": k, "engine": e,

@@ -10,7 +10,7 @@ import json
 from datetime import datetime, timezone
 
 from .. import __version__
-from ..optimize.objective import task_weights
+from .. import metrics as mt
 from ..optimize.starts import spread_of
 from ..sim import tasks as tk
 
@@ -100,7 +100,7 @@ def _starts(run, runs) -> str:
             '<table><tr><th>start</th><th>status</th><th>iterations</th><th>L initial</th><th>L optimized</th>'
             f'<th>against the best</th></tr>{"".join(rows)}</table>'
             + (f"<p>Against the other runs of the same problem here (the same robot and parameters, metric "
-               f"{v.config.spec.metric.upper()}, tasks and weights, horizon, barrier and fixed set):</p><ul>{against}</ul>"
+               f"{mt.metric(v.config.spec.metric).label}, tasks and weights, horizon, barrier and fixed set):</p><ul>{against}</ul>"
                if against else ""))
 
 
@@ -120,13 +120,13 @@ def _same_problem(a, b) -> bool:
 def _configuration(run) -> str:
     v = run["view"]
     cfg, spec = v.config, v.config.spec
-    gait = spec.gait or tk.gait_for(cfg.robot)
+    gait = v.problem.gait
     rows = [("robot", f"{cfg.robot.name} — {cfg.robot.description}" + (f" (robot file {cfg.robot.source})"
                                                                         if cfg.robot.source else "")),
-            ("metric", spec.metric.upper()), ("initial design", cfg.init_name or "the robot's defaults"),
+            ("metric", mt.metric(spec.metric).label), ("initial design", cfg.init_name or "the robot's defaults"),
             ("free parameters", ", ".join(n for n in cfg.robot.names if n not in cfg.fixed)),
             ("fixed", ", ".join(cfg.fixed) or "none"),
-            ("tasks (weights)", ", ".join(f"{t} ({w:g})" for t, w in zip(tk.names(spec.tasks), task_weights(spec)))),
+            ("tasks (weights)", ", ".join(f"{t} ({w:g})" for t, w in zip(v.problem.names, v.problem.weights))),
             ("horizon", f"{spec.steps} steps of {tk.H * 1e3:g} ms ({spec.steps * tk.H:.2f} s) per task"),
             ("gait", f"stride {gait.stride_period:g} s, swing height {gait.swing_height * 1e3:g} mm, "
                      f"Raibert gain {gait.raibert_gain:g}"),
@@ -145,7 +145,6 @@ def _comparison(runs) -> str:
         for row in r["comparison"]["rows"]:
             if row["quantity"] not in quantities:
                 quantities.append(row["quantity"])
-    from .. import metrics as mt
 
     body = []
     for q in quantities:
@@ -172,15 +171,16 @@ def _comparison(runs) -> str:
     for r in runs:
         rel = r["comparison"]["journal_reproduced_rel"]
         if rel is not None:
-            notes.append(f"{_e(r['view'].name)}: our simulator's {r['view'].config.spec.metric.upper()} of the "
+            notes.append(f"{_e(r['view'].name)}: our simulator's {mt.metric(r['view'].config.spec.metric).label} of the "
                          f"optimized design equals the run's journal to {rel:.1e} (relative)")
         for d in r["designs"]:
             for task, cause in d.falls.items():
                 notes.append(f"{_e(r['view'].name)}, {d.role} design, {task}: <b>fell in MuJoCo</b> ({_e(cause)}); "
                              f"its MuJoCo metrics are not weighted")
     return (f'<table><tr><th></th>{head}</tr>{"".join(body)}</table>'
-            '<p class="note">Metrics are the weighted means over the run\'s tasks (with the run\'s weights), SMAV in '
-            'N²m², PQ in W², PZR in W; bold: the metric the run optimized. Green: better, red: worse. '
+            '<p class="note">Metrics are the weighted means over the run\'s tasks (with the run\'s weights), '
+            + ", ".join(f"{m.label} in {m.unit}" for m in mt.METRICS.values()) + '; bold: the metric the run '
+            'optimized. Green: better, red: worse. '
             'MuJoCo: the same planner and controller on the exported MJCF with soft contacts.</p>'
             + "".join(f'<p class="note">{n}</p>' for n in notes))
 
@@ -336,8 +336,9 @@ def render(report: dict) -> str:
                       f'<p class="missing">{_e(r["view"].name)}: no whole NOMINAL TROT stride to show (the task is not '
                       f'in the run, its horizon ends before a stride, or the robot fell)</p>' for r in runs)
     parts.append('<section id="stride"><h2>One NOMINAL TROT stride (Fig. 6)</h2>' + strides +
-                 '<p class="note">The integrands whose time means are SMAV, PQ and PZR, over the last whole stride at '
-                 'full speed; solid: our simulator, dotted: MuJoCo.</p></section>')
+                 '<p class="note">The integrands whose time means are '
+                 + ", ".join(m.label for m in mt.METRICS.values() if m.integrand is not None)
+                 + ', over the last whole stride at full speed; solid: our simulator, dotted: MuJoCo.</p></section>')
     track = "".join(f'<h3>{_e(r["view"].name)}</h3>' + _img(r["tracking_png"], f"tracking of {r['view'].name}", "figure")
                     + _tracking_table(r) for r in runs)
     parts.append('<section id="tracking"><h2>Tracking per task</h2>' + track +

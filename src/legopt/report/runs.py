@@ -32,6 +32,10 @@ class RunView:
     starts: StartsView | None = None  # the multi-start this run is the best start of
 
     @property
+    def problem(self):
+        return self.config.problem
+
+    @property
     def best_L(self) -> float | None:
         return None if self.best is None else self.best.get("L")
 

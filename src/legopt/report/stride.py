@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import csv
 from pathlib import Path
+from types import SimpleNamespace
 from typing import Mapping
 
 import jax.numpy as jnp
@@ -44,7 +45,8 @@ def integrands_over_stride(t, u, tau, actuated_dofs, gait: GaitConfig, who: str 
     if n < 0 or start < first - 1e-9:
         raise ValidationError(f"{who}: no whole stride after t = {first:.2f} s in {len(t) * H:.2f} s simulated")
     i, j = int(round(start / H)), int(round((start + T) / H))
-    parts = mt.integrands(jnp.asarray(np.asarray(u)[i:j]), jnp.asarray(np.asarray(tau)[i:j]), actuated_dofs)
+    rec = SimpleNamespace(u=jnp.asarray(np.asarray(u)[i:j]), tau=jnp.asarray(np.asarray(tau)[i:j]))
+    parts = mt.integrands(rec, mt.Context(tuple(actuated_dofs), None, H))  # (the integrands need no mass)
     return {"t": t[i:j], "phase": (t[i:j] - start) / T, **{k: np.asarray(v) for k, v in parts.items()}}
 
 
@@ -55,8 +57,9 @@ def stride_figure(data: Mapping[str, dict], title: str = "NOMINAL TROT in MuJoCo
 
     fig = Figure(figsize=(13, 3.8))
     FigureCanvasAgg(fig)
-    axes = fig.subplots(1, len(mt.METRICS))
-    for ax, m in zip(axes, mt.METRICS.values()):
+    shown = [m for m in mt.METRICS.values() if m.integrand is not None]  # the time means of an integrand
+    axes = fig.subplots(1, len(shown))
+    for ax, m in zip(axes, shown):
         for lab, s in data.items():
             ax.plot(s["phase"], s[m.name], label=lab, lw=1.3, ls=s.get("ls", "-"), color=s.get("color"))
         ax.set_title(f"{m.label} integrand [{m.unit}]", fontsize=10)
@@ -81,8 +84,9 @@ def stride_plot(results_by_label: Mapping[str, ValidationResult], out_png,
     out_csv = out_png.with_suffix(".csv")
     with atomic(out_csv) as tmp, open(tmp, "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["label", "phase", "t", *mt.METRICS])
+        names = [k for k, m in mt.METRICS.items() if m.integrand is not None]
+        w.writerow(["label", "phase", "t", *names])
         for lab, s in data.items():
             for r in range(len(s["t"])):
-                w.writerow([lab, f"{s['phase'][r]:.6f}", f"{s['t'][r]:.6f}"] + [f"{s[k][r]:.10g}" for k in mt.METRICS])
+                w.writerow([lab, f"{s['phase'][r]:.6f}", f"{s['t'][r]:.6f}"] + [f"{s[k][r]:.10g}" for k in names])
     return out_png, out_csv

@@ -1,5 +1,5 @@
 """Table II from run folders: initial → optimized parameters, iterations, and the weighted
-SMAV / PQ / PZR of each optimum over the run's own tasks and horizon (shown in the table;
+metrics (metrics.METRICS) of each optimum over the run's own tasks and horizon (shown in the table;
 Table II proper is four tasks × 508 steps with the weights of Table I)."""
 
 from __future__ import annotations
@@ -14,7 +14,10 @@ from ..optimize.config import load_config
 from ..optimize.store import RunError, RunStore
 from ..sim import tasks as tk
 
-METRIC_ROWS = tuple((m.name, f"{m.label} ({m.unit})") for m in mt.METRICS.values())
+def _metric_rows(columns):
+    """(name, label) of every metric some column has a value of (cost of transport: none, where a stand is among the tasks)."""
+    return [(m.name, f"{m.label} ({m.unit})") for m in mt.METRICS.values()
+            if any(mt.text(m.name, c["final"].get(m.name)) != "–" for c in columns)]
 
 
 def run_column(path) -> dict:
@@ -32,10 +35,11 @@ def run_column(path) -> dict:
 def baseline_column(steps: int = tk.N) -> dict:
     """The baseline robot of Table II (Dog V2), evaluated now on the tasks of Table I."""
     from ..sim.evaluate import evaluate
+    from ..sim.problem import problem
 
     robot = get_robot(BASELINE_ROBOT)
     p = robot.defaults()
-    w = evaluate(robot, p, steps=steps)["weighted"]
+    w = evaluate(problem(robot, None, steps), p)["weighted"]
     params = {n: float(v) for n, v in zip(robot.names, p)}
     summary = {"params": params, **w}
     return {"name": robot.description.split(",")[0], "robot": robot.name, "metric": None, "fixed": [], "steps": steps,
@@ -48,7 +52,7 @@ def _fmt_param(v, unit):
 
 
 def _fmt_metric(key, v):
-    return f"{v:.2f}" if key == "pzr" else f"{v:.1f}"
+    return mt.text(key, v)
 
 
 def rows(columns) -> list[list[str]]:
@@ -72,10 +76,10 @@ def rows(columns) -> list[list[str]]:
     out.append(["status", *[c["status"] for c in columns]])
     out.append(["horizon", *[f"{c['tasks']} tasks × {c['steps']}" for c in columns]])
     out.append(["own metric", *["" if c["metric"] is None else
-                                f"{mt.METRICS[c['metric']].label} {_fmt_metric(c['metric'], c['initial'][c['metric']])} → "
-                                f"{_fmt_metric(c['metric'], c['final'][c['metric']])}" for c in columns]])
-    for key, label in METRIC_ROWS:
-        out.append([label, *[_fmt_metric(key, c["final"][key]) for c in columns]])
+                                f"{mt.METRICS[c['metric']].label} {_fmt_metric(c['metric'], c['initial'].get(c['metric']))} → "
+                                f"{_fmt_metric(c['metric'], c['final'].get(c['metric']))}" for c in columns]])
+    for key, label in _metric_rows(columns):
+        out.append([label, *[_fmt_metric(key, c["final"].get(key)) for c in columns]])
     return out
 
 
@@ -89,7 +93,7 @@ def csv_rows(columns) -> list[list]:
         for n, v in c["final"]["params"].items():
             out.append([*head, n, c["units"][n], n in c["fixed"], c["initial"]["params"][n], v])
         for key in mt.METRICS:
-            out.append([*head, key, mt.METRICS[key].unit, "", c["initial"][key], c["final"][key]])
+            out.append([*head, key, mt.METRICS[key].unit, "", c["initial"].get(key), c["final"].get(key)])
     return out
 
 

@@ -94,16 +94,15 @@ def with_control(robot: Robot, names, tasks, gait=None, wbc: WBCConfig = WBCConf
     return with_parameters(robot, parameters(names, robot, tasks, gait, wbc))
 
 
-def apply(robot: Robot, p, ref, ts, wbc: WBCConfig | None, single: bool):
-    """`ref` (of tasks ts) with the numbers robot's control parameters set, as functions of p."""
-    wbc = WBCConfig() if wbc is None else wbc
+def apply(robot: Robot, p, ref, ts, wbc: WBCConfig):
+    """The stacked references `ref` (of tasks ts) with the numbers robot's control parameters set, as
+    functions of p."""
     fields = ref._asdict()
     for name in robot.control:
         i = robot.names.index(name)
         task, what = _split(name)
         hit = {t.name for t in _targets(task, what, ts, strict=False)}
         mask = jnp.asarray([t.name in hit for t in ts])
-        mask = mask[0] if single else mask
         if what in WEIGHTS:
             j = WEIGHTS.index(what)
             col = fields["wbc_scale"][..., j]

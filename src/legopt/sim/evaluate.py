@@ -9,10 +9,6 @@ import jax.numpy as jnp
 import numpy as np
 
 from .. import metrics as mt
-from ..control import planner as pl
-from ..control.wbc import WBCConfig
-from ..designs.base import Robot
-from ..errors import ConfigError
 from ..model.tree import total_mass
 from . import tasks as tk
 from .initial_state import solve_initial_state
@@ -45,50 +41,52 @@ def explain(figures: dict, why: str) -> dict:
     return out
 
 
-def evaluate(robot: Robot, p, steps: int | None = None, tasks=tk.DEFAULT, wbc: WBCConfig = WBCConfig(),
-             gait: pl.GaitConfig | None = None, h: float = tk.H) -> dict:
-    """Metrics and tracking figures of design p on `tasks` (names or Tasks, all vmapped in one compiled
-    rollout), at the robot's scale (sim/tasks.py; `gait` None: the robot's; steps None: the tasks')."""
+def context(problem, p) -> mt.Context:
+    """What the metrics know of design p on `problem` besides its records (metrics.Context)."""
+    robot = problem.robot
+    return mt.Context(robot.topology.actuated_dofs, total_mass(robot.build(p)), problem.h)
+
+
+def evaluate(problem, p) -> dict:
+    """Metrics and tracking figures of design p on every task of `problem` (all vmapped in one
+    compiled rollout)."""
+    robot, h = problem.robot, problem.h
     p = np.asarray(p, dtype=float)
-    tasks = tk.tasks(tasks, robot)
-    steps = tk.horizon(tasks, steps)
-    gait = tk.gait_for(robot) if gait is None else gait
-    w = tk.weights(tasks)
-    if not sum(w) > 0:  # checked before the rollout; one task alone is its own weighted figure
-        if len(tasks) > 1:
-            raise ConfigError(f"the weights of the tasks {', '.join(tk.names(tasks))} are all 0: nothing to weigh "
-                              f"the metrics by (give a task a weight > 0)")
-        w = (1.0,)
     solve_initial_state(robot, p)  # raises InfeasibleDesignError before any simulation
     guess = jnp.asarray(robot.initial_guess(p))
-    refs = tk.reference(tasks, robot, gait, p, wbc)
-    trajs = rollouts(robot, jnp.asarray(p), guess, refs, steps, wbc, gait, h)
-    topo = robot.topology
-    mass = float(total_mass(robot.build(p)))
+    trajs = rollouts(problem, jnp.asarray(p), guess)
+    refs = problem.reference(jnp.asarray(p))
+    ctx = context(problem, jnp.asarray(p))
     per_task = {}
-    for i, spec in enumerate(tasks):
-        name = spec.name
+    for i, spec in enumerate(problem.tasks):
         tr = jax.tree_util.tree_map(lambda a: a[i], trajs)
-        m = {k: float(v) for k, v in mt.all_metrics(tr.u, tr.tau, topo.actuated_dofs).items()}
-        dist = float(tr.q[-1, 0] - tr.q[0, 0])
-        cot = float(mt.cost_of_transport(tr.u, tr.tau, topo.actuated_dofs, mass, dist, h))
-        m["cost_of_transport"] = cot if np.isfinite(cot) else None
-        if m["cost_of_transport"] is None:
-            m["cost_of_transport_reason"] = f"the base moved {dist * 1e3:.1f} mm forward: no transport to divide by"
+        why = diverged(tr, h)
+        m = {}
+        for k, metric in mt.METRICS.items():
+            v = float(metric.value(tr, ctx))
+            m[k] = v
+            if not np.isfinite(v) and not why and metric.undefined is not None:
+                m[k], m[f"{k}_reason"] = None, metric.undefined(tr)
         m["peak_torque_Nm"] = float(mt.peak_torque(tr.tau))
-        figures = tracking(tr, spec, gait, wbc.mu, h, tk.task("nominal-trot", robot).speed,
-                           stride_period=float(refs.stride_period[i]))
+        figures = tracking(tr, problem, i, float(refs.stride_period[i]))
         figures["qp_iterations_mean"] = float(np.asarray(tr.qp_iterations).mean())
         figures["qp_iterations_max"] = int(np.asarray(tr.qp_iterations).max())
-        why = diverged(tr, h)
         status, reason = ("diverged", why) if why else outcome(figures)  # (why: with the step and time)
-        per_task[name] = {"status": status, "status_reason": reason, "metrics": explain(m, why),
-                          "tracking": explain(figures, why)}
-    weighted = {k: sum(wi * per_task[t.name]["metrics"][k] for wi, t in zip(w, tasks)) / sum(w) for k in mt.METRICS}
-    sick = [t.name for t in tasks if any(f"{k}_reason" in per_task[t.name]["metrics"] for k in mt.METRICS)]
-    weighted = explain(weighted, f"the metrics of {', '.join(sick)} are not finite" if sick else "")
+        per_task[spec.name] = {"status": status, "status_reason": reason, "metrics": explain(m, why),
+                               "tracking": explain(figures, why)}
+    w = problem.weights
+    weighted, sick = {}, {}
+    for k in mt.METRICS:
+        vals = [per_task[t.name]["metrics"][k] for t in problem.tasks]
+        bad = [t.name for t, v in zip(problem.tasks, vals) if v is None or not np.isfinite(v)]
+        weighted[k] = float("nan") if bad else sum(wi * v for wi, v in zip(w, vals)) / sum(w)
+        if bad:
+            sick[k] = f"not defined for {', '.join(bad)}" if all(
+                f"{k}_reason" in per_task[n]["metrics"] and per_task[n]["status"] != "diverged" for n in bad) \
+                else f"the metrics of {', '.join(bad)} are not finite"
+    weighted = {**weighted, **{f"{k}_reason": why for k, why in sick.items()}}
     failed = [(n, t) for n, t in per_task.items() if t["status"] != "tracked"]
-    return {"robot": robot.name, "params": dict(zip(robot.names, map(float, p))), "steps": steps,
+    return {"robot": robot.name, "params": dict(zip(robot.names, map(float, p))), "steps": problem.steps,
             "status": failed[0][1]["status"] if failed else "tracked",
             "status_reason": "; ".join(f"{n} {t['status']}: {t['status_reason']}" for n, t in failed),
             "tasks": per_task, "weighted": weighted, "trajectories": trajs}

@@ -12,7 +12,6 @@ a pure function of the design vector p (and the host-computed stance guess), so
 from __future__ import annotations
 
 import os
-from functools import partial
 from typing import NamedTuple
 
 import jax
@@ -22,13 +21,10 @@ from jax.scipy.linalg import cho_factor, cho_solve
 from ..control import planner as pl
 from ..control.qp import SOLUTION_NAME
 from ..control.step import control_step, controller
-from ..control.wbc import WBCConfig
-from ..designs.base import Robot
 from ..errors import ConfigError
 from ..model import dynamics as dyn
 from ..model import loops
 from .initial_state import initial_state
-from .tasks import H, N
 
 
 class Trajectory(NamedTuple):
@@ -95,16 +91,16 @@ def check_horizon(topo, steps, batch: int = 1) -> None:
                           f"(at most {have // per_step} steps)")
 
 
-def simulate(robot: Robot, p, guess, ref: pl.Reference, steps: int = N, wbc: WBCConfig = WBCConfig(),
-             gait: pl.GaitConfig = pl.GaitConfig(), h: float = H, x0=None) -> Trajectory:
-    """Roll out the task `ref` from the stance state x0(p) (or from the given base-and-hinge q0 `x0`)."""
+def simulate(problem, p, guess, ref: pl.Reference, x0=None) -> Trajectory:
+    """Roll out one task of `problem` (its reference `ref`, a row of `problem.reference(p)`) from the
+    stance state x0(p) (or from the given base-and-hinge q0 `x0`)."""
+    robot, h = problem.robot, problem.h
     topo = robot.topology
-    check_horizon(topo, steps)
     geom = robot.build(p)
     q0, u0 = initial_state(robot, p, guess)
     if x0 is not None:
         q0 = x0
-    ctrl = controller(topo, geom, wbc, gait, h, ref, q0[:3])
+    ctrl = controller(problem, geom, ref, q0[:3])
     feet0 = dyn.site_positions(topo, geom, q0)[jnp.array(topo.feet)]
 
     def step(carry, k):
@@ -126,14 +122,14 @@ def simulate(robot: Robot, p, guess, ref: pl.Reference, steps: int = N, wbc: WBC
     # intermediates (their stores and loads cost more than the arithmetic); the QP's solution
     # is kept (qp.SOLUTION_NAME), so its interior-point iterations run once, forward only.
     step = jax.checkpoint(step, policy=jax.checkpoint_policies.save_only_these_names(SOLUTION_NAME))
-    _, traj = jax.lax.scan(step, (q0, u0, pl.planner_init(feet0)), jnp.arange(steps))
+    _, traj = jax.lax.scan(step, (q0, u0, pl.planner_init(feet0)), jnp.arange(problem.steps))
     return traj
 
 
-@partial(jax.jit, static_argnames=("robot", "steps", "wbc", "gait", "h"))
-def rollouts(robot: Robot, p, guess, refs: pl.Reference, steps: int = N, wbc: WBCConfig = WBCConfig(),
-             gait: pl.GaitConfig = pl.GaitConfig(), h: float = H) -> Trajectory:
-    """`simulate` of several tasks at once (refs stacked along a leading axis), compiled once per
-    robot, horizon and controller: the Trajectory fields gain a leading task axis."""
-    check_horizon(robot.topology, steps, len(refs.height))
-    return jax.vmap(lambda ref: simulate(robot, p, guess, ref, steps, wbc, gait, h))(refs)
+def simulate_all(problem, p, guess, x0=None) -> Trajectory:
+    """`simulate` of every task of the problem at once (vmapped): the Trajectory fields gain a leading
+    task axis (pure JAX: what the objective differentiates)."""
+    return jax.vmap(lambda ref: simulate(problem, p, guess, ref, x0))(problem.reference(p))
+
+
+rollouts = jax.jit(simulate_all)  # compiled once per problem structure (robot, tasks, horizon, controller)

@@ -178,10 +178,9 @@ def planner_numbers(t: Task, robot=None, gait: GaitConfig | None = None) -> dict
     }
 
 
-def reference(items, robot=None, gait: GaitConfig | None = None, p=None, wbc=None) -> Reference:
+def reference(items, robot=None, gait: GaitConfig | None = None) -> Reference:
     """The planner's Reference of one task (name or Task: scalars) or a sequence of them (stacked), at
-    the robot's scale; with the design vector p of a robot with control parameters (sim/control.py),
-    those entries replace the numbers they name (as JAX functions of p: differentiable)."""
+    the robot's scale (a Problem's control parameters enter at run time: sim/problem.py)."""
     single = isinstance(items, (str, Task))
     ts = (task(items, robot),) if single else tasks(items, robot)
     rows = []
@@ -192,11 +191,7 @@ def reference(items, robot=None, gait: GaitConfig | None = None, p=None, wbc=Non
                          lateral=t.lateral_speed, yaw_rate=t.yaw_rate, bounce=float(gaits.gait(t.gait).flight),
                          wbc_scale=(1.0,) * 4, **n))
     arr = lambda k: jnp.asarray(rows[0][k] if single else [r[k] for r in rows], dtype=float)  # noqa: E731
-    ref = Reference(**{k: arr(k) for k in Reference._fields})
-    if p is not None and robot is not None and robot.control:
-        from .control import apply  # control.py builds on this module
-        ref = apply(robot, p, ref, ts, wbc, single)
-    return ref
+    return Reference(**{k: arr(k) for k in Reference._fields})
 
 
 def weights(items) -> tuple[float, ...]:

@@ -15,7 +15,7 @@ import numpy as np
 
 from ..control.planner import GaitConfig
 from ..control.qp import converged
-from .tasks import H, Task
+from .tasks import H
 
 SETTLE_CHECK = 0.5  # tracking figures count from this time on, s
 # A run that leaves its reference height by more than this after SETTLE_CHECK, or rolls or pitches
@@ -46,7 +46,7 @@ def stride_speeds(rec, gait: GaitConfig, h: float = H, stride_period: float | No
     return out
 
 
-def heading_error_max_deg(rec, spec: Task, gait: GaitConfig, k0: int = 0) -> float:
+def heading_error_max_deg(rec, spec, gait: GaitConfig, k0: int = 0) -> float:
     """Largest |yaw − ψ_ref| from step k0 on, degrees; ψ_ref = Ω τ, τ the integral of the velocity ramp
     (planner.base_reference, in closed form here)."""
     q, t = np.asarray(rec.q, dtype=float), np.asarray(rec.t, dtype=float)
@@ -95,10 +95,10 @@ def roll_pitch_deg(q):
     return np.degrees(np.stack([np.arctan2(r21, r22), np.arcsin(np.clip(-r20, -1.0, 1.0))], axis=-1))
 
 
-def tracking(rec, spec: Task, gait: GaitConfig, mu: float, h: float = H, nominal_speed: float = 0.4,
-             stride_period: float | None = None) -> dict:
-    """The figures of one task's record (see the module doc for the fields it reads); stride_period:
-    the task's (None: the gait's)."""
+def tracking(rec, problem, i: int, stride_period: float | None = None) -> dict:
+    """The figures of the record of task i of `problem` (sim.problem.Problem; see the module doc for the
+    fields it reads); stride_period: the task's as it ran (None: the gait's)."""
+    spec, gait, mu, h, nominal_speed = problem.tasks[i], problem.gait, problem.wbc.mu, problem.h, problem.nominal_speed
     q, tau, lam = (np.asarray(a) for a in (rec.q, rec.tau, rec.lam))
     n = len(q)
     if n == 0:

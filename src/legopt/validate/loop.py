@@ -37,7 +37,7 @@ from __future__ import annotations
 import json
 import math
 import time
-from dataclasses import dataclass, field, fields, replace
+from dataclasses import dataclass, field, fields
 from functools import partial
 from pathlib import Path
 from typing import Callable, NamedTuple
@@ -52,13 +52,11 @@ from ..control import planner as pl
 from ..control.planner import GaitConfig
 from ..control.qp import converged
 from ..control.step import Controller, control_step, controller
-from ..control.wbc import WBCConfig
-from ..designs.base import Robot
 from ..export import export_design
 from ..files import atomic, strict
 from ..model import loops
-from ..sim import tasks as tk
-from ..sim.rollout import check_horizon
+from ..sim.evaluate import context
+from ..sim.problem import Problem
 from ..sim.tracking import FALL_HEIGHT_M, FALL_ROLL_PITCH_DEG, SETTLE_CHECK, roll_pitch_deg, tracking
 from .model import ModelTuning, ValidationError, actuator_map, connect_sites, foot_forces, foot_geoms, load_model, warnings
 
@@ -78,14 +76,12 @@ class FallCriteria:
 
 @dataclass(frozen=True)
 class Settings:
-    """How MuJoCo runs and judges a design (everything but the design and the task)."""
+    """How MuJoCo runs and judges a design (the controller, the tasks and the horizon are the Problem's)."""
 
     dt: float = 0.002  # MuJoCo time step, s
     integrator: str = "implicitfast"
     tuning: ModelTuning = ModelTuning()
     fall: FallCriteria = FallCriteria()
-    wbc: WBCConfig = WBCConfig()
-    gait: GaitConfig | None = None  # None: the robot's (sim.tasks.gait_for)
     # the controller sees the measured state mapped onto closed loops (`model.loops.consistent_state`);
     # recorded traces and metrics are MuJoCo's own q, u either way. Off by default: with stiff connects
     # (ModelTuning) it changed no outcome measured (V3 presets, 4.2 s), and the raw measured state is
@@ -165,50 +161,30 @@ def _control(ctrl: Controller, q, u, t, ps, consistent: bool):
 # --------------------------------------------------------------------------- the loop
 
 
-def _substeps(k: int, dt: float, h: float = tk.H) -> int:
+def _substeps(k: int, dt: float, h: float) -> int:
     """MuJoCo steps that hold control k: round((k+1)h/dt) − round(kh/dt) (see module doc)."""
     r = lambda x: int(np.floor(x + 0.5))  # noqa: E731  (not banker's rounding)
     return r((k + 1) * h / dt) - r(k * h / dt)
 
 
-def horizon(steps: int | None = None, duration: float | None = None) -> int:
-    """Control steps from --steps or --duration (default: a task's N steps), checked."""
-    if steps is not None and duration is not None:
-        raise ValidationError("give steps or duration, not both")
-    if duration is not None:
-        if isinstance(duration, bool) or not isinstance(duration, (int, float)) or not math.isfinite(duration):
-            raise ValidationError(f"duration must be a finite number of seconds, got {duration!r}")
-        steps = tk.steps_of(duration)
-        if steps < 1:
-            raise ValidationError(f"duration {duration} s is shorter than one control step ({tk.H} s)")
-    steps = tk.N if steps is None else steps
-    if isinstance(steps, bool) or not isinstance(steps, int) or steps < 1:
-        raise ValidationError(f"steps must be a whole number ≥ 1, got {steps!r}")
-    return steps
+def validate(problem: Problem, p, task=0, settings: Settings = Settings(), perturb: Callable | None = None,
+             qvel_offset=None) -> ValidationResult:
+    """Run design p on task `task` (a name or an index) of `problem` in MuJoCo under our planner + WBC,
+    over the problem's horizon; metrics, tracking, traces.
 
-
-def validate(robot: Robot, p, task: str = "nominal-trot", steps: int | None = None, duration: float | None = None,
-             settings: Settings = Settings(), perturb: Callable | None = None, qvel_offset=None) -> ValidationResult:
-    """Run design p on `task` in MuJoCo under our planner + WBC; metrics, tracking, traces.
-
-    steps or duration (simulated seconds): the horizon, default N = 508 steps (the task length).
     perturb(model, data, t): called before each control step (e.g. to set d.xfrc_applied).
     qvel_offset: added to the home keyframe's qvel (an initial kick).
     A fall (see FallCriteria) stops the run; the result says when and why, with the metrics
     and figures of the steps completed. Infeasible designs raise InfeasibleDesignError.
     """
     wall0 = time.perf_counter()
-    try:
-        spec = tk.task(task, robot)
-    except ValueError as e:
-        raise ValidationError(str(e)) from None
-    steps = horizon(steps if steps is not None or duration is not None else spec.steps, duration)
-    s = settings if settings.gait is not None else replace(settings, gait=tk.gait_for(robot))
-    if not (isinstance(s.dt, (int, float)) and 0.0 < s.dt <= tk.H):
-        raise ValidationError(f"time step dt = {s.dt} s must lie in (0, {tk.H}] s")
+    problem = problem.subset((task,))
+    spec, steps, s, h = problem.tasks[0], problem.steps, settings, problem.h
+    if not (isinstance(s.dt, (int, float)) and 0.0 < s.dt <= h):
+        raise ValidationError(f"time step dt = {s.dt} s must lie in (0, {h}] s")
+    robot = problem.robot
     p = np.asarray(p, dtype=float)
     topo = robot.topology
-    check_horizon(topo, steps)  # its traces are as large as a rollout's records
     m = load_model(export_design(robot, p), s.dt, s.integrator, s.tuning)
     d = mujoco.MjData(m)
     mujoco.mj_resetDataKeyframe(m, d, mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_KEY, "home"))
@@ -223,15 +199,16 @@ def validate(robot: Robot, p, task: str = "nominal-trot", steps: int | None = No
     assert set(foot_index) == set(foot_geoms(m)), "every foot site has its collision sphere"
     cs = connect_sites(m)
 
-    ref = tk.reference(spec, robot, s.gait, p, s.wbc)
-    ctrl = controller(topo, robot.build(jnp.asarray(p)), s.wbc, s.gait, tk.H, ref, jnp.asarray(d.qpos[:3].copy()))
+    pj = jnp.asarray(p)
+    ref = jax.tree_util.tree_map(lambda a: a[0], problem.reference(pj))
+    ctrl = controller(problem, robot.build(pj), ref, jnp.asarray(d.qpos[:3].copy()))
     ps = pl.planner_init(jnp.asarray(d.site_xpos[foot_site].copy()))
     warn0 = warnings(d)
 
     rows: list[Trace] = []
     fell, fall_time, cause = False, None, None
     for k in range(steps):
-        t = k * tk.H
+        t = k * h
         if perturb is not None:
             perturb(m, d, t)
             mujoco.mj_kinematics(m, d)
@@ -251,7 +228,7 @@ def validate(robot: Robot, p, task: str = "nominal-trot", steps: int | None = No
         applied = np.clip(tau, -tau_lim, tau_lim)
         d.ctrl[:] = applied[act]
         grf = np.zeros((len(topo.feet), 3))
-        n = _substeps(k, s.dt)
+        n = _substeps(k, s.dt, h)
         for _ in range(n):
             mujoco.mj_step(m, d)
             grf += foot_forces(m, d, foot_index) / n  # the force of each substep (efc of its start)
@@ -261,19 +238,19 @@ def validate(robot: Robot, p, task: str = "nominal-trot", steps: int | None = No
         new = warnings(d) - warn0
         if new.any():
             names = ", ".join(f"{mujoco.mjtWarning(i).name} ×{c}" for i, c in enumerate(new) if c)
-            fell, fall_time, cause = True, t + tk.H, f"MuJoCo warning {names} during t = {t:.3f}…{t + tk.H:.3f} s"
+            fell, fall_time, cause = True, t + h, f"MuJoCo warning {names} during t = {t:.3f}…{t + h:.3f} s"
             break
 
     traces = _stack(rows, topo)
     if fell and len(topo.loops) and len(rows):
         cause += _singularity_note(traces, [lp.name for lp in topo.loops])
-    metrics = _metrics(traces, topo.actuated_dofs)
     return ValidationResult(
         robot=robot.name, params=dict(zip(robot.names, map(float, p))), task=spec.name, dt=s.dt, integrator=s.integrator,
-        duration=steps * tk.H, simulated=len(rows) * tk.H, fell=fell, fall_time=fall_time, cause=cause,
-        metrics=metrics, tracking=_tracking(traces, robot, spec, s, tau_lim, topo.foot_radius, float(ref.stride_period)),
+        duration=steps * h, simulated=len(rows) * h, fell=fell, fall_time=fall_time, cause=cause,
+        metrics=_metrics(traces, problem, pj),
+        tracking=_tracking(traces, problem, tau_lim, topo.foot_radius, float(ref.stride_period)),
         wall_time_s=time.perf_counter() - wall0, traces=traces, tau_limit=tau_lim, foot_radius=topo.foot_radius,
-        actuated_dofs=topo.actuated_dofs, gait=s.gait,
+        actuated_dofs=topo.actuated_dofs, gait=problem.gait,
     )
 
 
@@ -325,21 +302,27 @@ def _fall_check(q, diag, tau, t, fall: FallCriteria) -> str | None:
 # --------------------------------------------------------------------------- figures
 
 
-def _metrics(tr: Trace, actuated_dofs) -> dict:
-    """SMAV, PQ, PZR exactly as metrics.py, from the applied τ and MuJoCo's qvel, per control step."""
+def _metrics(tr: Trace, problem: Problem, p) -> dict:
+    """Every registered metric exactly as metrics.py computes it in our simulator, from the applied τ
+    and MuJoCo's qpos, qvel, per control step (None, with its reason, where a run leaves it undefined)."""
     if len(tr.t) < 2:
         return {**{k: None for k in mt.METRICS}, "reason": f"{len(tr.t)} control step(s) completed: no mean to take"}
-    return {k: float(v) for k, v in mt.all_metrics(jnp.asarray(tr.u), jnp.asarray(tr.tau), actuated_dofs).items()}
+    rec, ctx = jax.tree_util.tree_map(jnp.asarray, tr), context(problem, p)
+    out = {}
+    for k, metric in mt.METRICS.items():
+        v = float(metric.value(rec, ctx))
+        out[k] = v if math.isfinite(v) else None
+        if out[k] is None and metric.undefined is not None:
+            out[f"{k}_reason"] = metric.undefined(rec)
+    return out
 
 
-def _tracking(tr: Trace, robot: Robot, task, s: Settings, tau_lim, foot_radius: float,
-              stride_period: float | None = None) -> dict:
+def _tracking(tr: Trace, problem: Problem, tau_lim, foot_radius: float, stride_period: float | None = None) -> dict:
     """The shared tracking figures (sim.tracking) and MuJoCo's own: saturation, measured swing
     forces, QP failures, the time offset, how deep the feet sink."""
     if len(tr.t) == 0:
         return {}
-    out = tracking(tr, tk.task(task, robot), s.gait, s.wbc.mu, tk.H, tk.task("nominal-trot", robot).speed,
-                   stride_period=stride_period)
+    out = tracking(tr, problem, 0, stride_period)
     bad = ~converged(tr.qp_primal, tr.qp_dual)
     stance = tr.contact > 0.5
     out.update({
