@@ -7,7 +7,8 @@ run inside ``lax.scan`` and differentiated with respect to the measured state
 points on the measured feet).  Gait parameters are a frozen dataclass of Python
 floats (pass it as a static argument: it is hashable); a task's reference is arrays.
 
-Conventions: world frame x forward, y left, z up; feet ordered FL, FR, HL, HR.
+Conventions: world frame x forward, y left, z up; feet in pairs from the front, left first
+(FL, FR, HL, HR on four legs; shapes (4, …) below are (n_feet, …) on any other number).
 No ``stop_gradient`` is used anywhere: the only discontinuities are the contact
 transitions, and those are driven by time alone, so every output is piecewise
 smooth in the state and its derivative is the physically meaningful one (e.g. a
@@ -89,7 +90,7 @@ class Reference(NamedTuple):
     yaw_rate: jax.Array       # yaw rate after the ramp, rad/s
     stride_period: jax.Array  # s
     duty_factor: jax.Array    # fraction of a stride each foot is in stance
-    phase_offsets: jax.Array  # (4,) per foot (FL, FR, HL, HR), in strides
+    phase_offsets: jax.Array  # (n_feet,) per foot (in pairs from the front, left first: FL, FR, HL, HR), in strides
     swing_height: jax.Array   # apex of a swing above its lift-off/touchdown line, m
     raibert_gain: jax.Array   # s (GaitConfig)
     bounce: jax.Array         # 1.0: the base follows a ballistic height profile (a gait with flight)
@@ -109,15 +110,15 @@ def swing_time(spec: Reference):
 def contact_schedule(t, spec: Reference, cfg: GaitConfig = GaitConfig()):
     """Time-based contact schedule.
 
-    Returns ``(contact[4], swing_phase[4])``: contact is 1.0 in stance and 0.0 in
+    Returns ``(contact[n_feet], swing_phase[n_feet])``: contact is 1.0 in stance and 0.0 in
     swing; swing_phase runs 0 -> 1 over a swing and is 0 in stance.  Time alone
     decides which feet are down, so no gradient flows through the flags; the swing phase
     is smooth in the stride period and duty factor (their derivatives flow through it).
     """
     t = jnp.asarray(t)
     dtype = jnp.result_type(t, float)
-    ones = jnp.ones(4, dtype)
     offsets = jnp.asarray(spec.phase_offsets, dtype)
+    ones = jnp.ones(offsets.shape[-1:], dtype)
     phase = jnp.mod((t - cfg.settle_time) / spec.stride_period + offsets, 1.0)
     settling = t < cfg.settle_time
     # standing never lifts a foot; `stepping` is a traced flag, so one compiled rollout serves every task
@@ -340,8 +341,8 @@ class Targets(NamedTuple):
 def planner_init(feet_pos) -> PlannerState:
     """All feet in stance where they stand; their heights define the (flat) ground."""
     feet_pos = jnp.asarray(feet_pos)
-    return PlannerState(feet_pos, feet_pos, jnp.ones(4, feet_pos.dtype), feet_pos[:, 2],
-                        jnp.zeros(4, feet_pos.dtype))
+    n = feet_pos.shape[0]
+    return PlannerState(feet_pos, feet_pos, jnp.ones(n, feet_pos.dtype), feet_pos[:, 2], jnp.zeros(n, feet_pos.dtype))
 
 
 def plan(c, state: PlannerState, t, base_vel, hip_pos_world, feet_pos):

@@ -1,6 +1,6 @@
 """QP whole-body controller (paper §III-C, eq. 5–7).
 
-Decision variables z = [u̇, τ, λ_feet, λ_loops] (n_u + n_τ + 3·4 + 2·n_loops).
+Decision variables z = [u̇, τ, λ_feet, λ_loops] (n_u + n_τ + 3·n_feet + 2·n_loops).
 
 Equalities A z = b (eq. 6):
   * dynamics        M u̇ − Sᵀτ − J_feetᵀλ_feet − J_CKCᵀλ_loops = −h
@@ -83,7 +83,7 @@ class WBCConfig:
 class WBCOutput(NamedTuple):
     udot: jnp.ndarray
     tau: jnp.ndarray
-    lam_feet: jnp.ndarray  # (4, 3) world-frame ground reaction forces on the feet
+    lam_feet: jnp.ndarray  # (n_feet, 3) world-frame ground reaction forces on the feet
     lam_loops: jnp.ndarray
     sol: QPSolution
 
@@ -106,12 +106,14 @@ def assemble(c, q, u, D: Dynamics, base_R, tg: Targets) -> QP:
     w_lin, w_ang, w_sw, w_tau = (scale[i] * w for i, w in
                                  enumerate((cfg.w_base_lin, cfg.w_base_ang, cfg.w_swing, cfg.w_torque)))
     nv, nt, nl = topo.nv, topo.nu_act, 2 * len(topo.loops)
-    n = nv + nt + 12 + nl
-    iu, it, iff = slice(0, nv), slice(nv, nv + nt), slice(nv + nt, nv + nt + 12)
+    nf = len(topo.feet)
+    nλ = 3 * nf
+    n = nv + nt + nλ + nl
+    iu, it, iff = slice(0, nv), slice(nv, nv + nt), slice(nv + nt, nv + nt + nλ)
     S = topo.selection()
-    c_flag = tg.contact  # (4,)
+    c_flag = tg.contact  # (nf,)
     J_ckc = loops.loop_jacobian(topo, geom, q)
-    J_feet = D.J_feet.reshape(12, nv)
+    J_feet = D.J_feet.reshape(nλ, nv)
 
     # --- objective: Σ w ‖A_t z − b_t‖² + torque and regularisation terms. Every task acts on
     # u̇ alone, so its Gauss–Newton terms fill only the (nv × nv) block of Q (built there, then
@@ -121,29 +123,29 @@ def assemble(c, q, u, D: Dynamics, base_R, tg: Targets) -> QP:
     omega_w = base_R @ u[3:6]
     a_ang_w = jnp.asarray(cfg.base_kp_ang) * _orientation_error(base_R, bt.rpy[2]) + jnp.asarray(cfg.base_kd_ang) * (bt.omega - omega_w) + bt.domega
     swing = (1.0 - c_flag)[:, None]
-    land = jnp.zeros((4, 3)).at[:, 2].set(tg.landing) > 0.5  # z of a foot on its last two swing steps
+    land = jnp.zeros((nf, 3)).at[:, 2].set(tg.landing) > 0.5  # z of a foot on its last two swing steps
     kp = jnp.where(land, 1.0 / h**2, cfg.swing_kp)
     kd = jnp.where(land, 1.0 / h, cfg.swing_kd)
     a_feet = tg.feet_acc + kp * (tg.feet_pos - D.feet_pos) + kd * (tg.feet_vel - D.feet_vel)
-    J_sw = (swing[:, :, None] * D.J_feet).reshape(12, nv)
-    b_sw = (swing * (a_feet - jnp.where(land, 0.5, 1.0 - 0.5 * h * cfg.swing_kd) * D.Jdu_feet)).reshape(12)
+    J_sw = (swing[:, :, None] * D.J_feet).reshape(nλ, nv)
+    b_sw = (swing * (a_feet - jnp.where(land, 0.5, 1.0 - 0.5 * h * cfg.swing_kd) * D.Jdu_feet)).reshape(nλ)
     Q_base = jnp.zeros((6, 6)).at[:3, :3].set(w_lin * jnp.eye(3)).at[3:, 3:].set(w_ang * base_R.T @ base_R)
     # u̇[3:6] is the body-frame angular acceleration: R u̇ = ω̇_world
     c_base = -jnp.concatenate([w_lin * a_lin, w_ang * base_R.T @ a_ang_w])
     Q_uu = w_sw * J_sw.T @ J_sw + jnp.pad(Q_base, ((0, nv - 6), (0, nv - 6)))
     c_u = -w_sw * J_sw.T @ b_sw + jnp.pad(c_base, (0, nv - 6))
-    reg = jnp.concatenate([jnp.full(nv, cfg.reg_udot), jnp.full(nt, w_tau), jnp.full(12 + nl, cfg.reg_force)])
+    reg = jnp.concatenate([jnp.full(nv, cfg.reg_udot), jnp.full(nt, w_tau), jnp.full(nλ + nl, cfg.reg_force)])
     Q = jnp.pad(Q_uu, ((0, n - nv), (0, n - nv))) + jnp.diag(reg)
     cvec = jnp.pad(c_u, (0, n - nv))
 
     # --- equalities
     dyn_rows = jnp.concatenate([D.M, -S.T, -J_feet.T, -J_ckc.T], axis=1)
     stance = jnp.repeat(c_flag, 3)[:, None]
-    contact_rows = stance * jnp.concatenate([J_feet, jnp.zeros((12, n - nv))], axis=1) + (1.0 - stance) * jnp.zeros(
-        (12, n)
-    ).at[:, iff].set(jnp.eye(12))
+    contact_rows = stance * jnp.concatenate([J_feet, jnp.zeros((nλ, n - nv))], axis=1) + (1.0 - stance) * jnp.zeros(
+        (nλ, n)
+    ).at[:, iff].set(jnp.eye(nλ))
     w_feet = -0.5 * D.Jdu_feet - D.feet_vel / h - (D.feet_pos - tg.feet_pos) / (h * cfg.stance_time_constant)
-    contact_rhs = jnp.repeat(c_flag, 3) * w_feet.reshape(12)
+    contact_rhs = jnp.repeat(c_flag, 3) * w_feet.reshape(nλ)
     loop_rows = jnp.concatenate([J_ckc, jnp.zeros((nl, n - nv))], axis=1)
     A = jnp.concatenate([dyn_rows, contact_rows, loop_rows])
     b = jnp.concatenate([-D.h, contact_rhs, loops.baumgarte_rhs(topo, geom, q, u, h, cfg.loop_jdu)])
@@ -163,6 +165,6 @@ def assemble(c, q, u, D: Dynamics, base_R, tg: Targets) -> QP:
 def control(c, q, u, D: Dynamics, base_R, tg: Targets) -> WBCOutput:
     """The WBC's answer at the measured state: the QP of `assemble`, solved."""
     sol = solve_qp(assemble(c, q, u, D, base_R, tg), iterations=c.wbc.qp_iterations, kappa=c.wbc.qp_kappa)
-    nv, nt = c.topo.nv, c.topo.nu_act
+    nv, nt, nλ = c.topo.nv, c.topo.nu_act, 3 * len(c.topo.feet)
     z = sol.z
-    return WBCOutput(z[:nv], z[nv : nv + nt], z[nv + nt : nv + nt + 12].reshape(4, 3), z[nv + nt + 12 :], sol)
+    return WBCOutput(z[:nv], z[nv : nv + nt], z[nv + nt : nv + nt + nλ].reshape(-1, 3), z[nv + nt + nλ :], sol)

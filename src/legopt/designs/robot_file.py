@@ -10,8 +10,9 @@ feet, how the robot stands, its torque limits, and the design parameters and wha
                                  # geoms (MuJoCo's default); false: it is massless, as the file says
 
     [feet]                 # one per leg, in the planner's order: front left, front right, hind left, hind right
-    sites = ["FL_foot", "FR_foot", "RL_foot", "RR_foot"]   # sites, or fixed bodies (a URDF's foot links)
-    legs = ["FL", "FR", "HL", "HR"]                        # optional: the legs' names (default these)
+    sites = ["FL_foot", "FR_foot", "RL_foot", "RR_foot"]   # sites, or fixed bodies (a URDF's foot links), in
+                                                           # left-right pairs from the front, left first
+    legs = ["FL", "FR", "HL", "HR"]                        # the legs' names (optional for four: default these)
     radius = 0.022                                         # default: the sphere geom centred on the foot
     offset = [0, 0, 0.0225]   # m: the sphere's centre from each foot's site or link, in the base's frame at
                               # q = 0 (ANYmal's sits above its foot frame); default 0. It is the foot point
@@ -416,15 +417,21 @@ def load_robot_file(path) -> Robot:
     feet = data["feet"]
     _check_keys(feet, "[feet]", "feet", path)
     foot_names = feet.get("sites", [])
+    if not isinstance(foot_names, list) or len(foot_names) < 2 or len(foot_names) % 2:
+        raise DesignError(f"{path}: [feet] sites must name the feet in left-right pairs from the front, left "
+                          f"first (FL, FR, HL, HR), got {foot_names!r}")
+    if "legs" not in feet and len(foot_names) != len(DEFAULT_LEGS):
+        raise DesignError(f"{path}: [feet] names {len(foot_names)} feet: give legs = [their names] as many "
+                          f"(the default {', '.join(DEFAULT_LEGS)} names four)")
     legs = tuple(feet.get("legs", DEFAULT_LEGS))
-    if len(foot_names) != len(DEFAULT_LEGS) or len(legs) != len(foot_names):
-        raise DesignError(f"{path}: [feet] sites must name 4 feet (FL, FR, HL, HR) and legs as many, got "
-                          f"{foot_names!r} and {list(legs)!r}")
+    if len(legs) != len(foot_names):
+        raise DesignError(f"{path}: [feet] names {len(foot_names)} feet and {len(legs)} legs ({list(legs)!r}): "
+                          f"give as many of each")
     for what, names in (("foot", foot_names), ("leg", legs)):
         twice = sorted({n for n in names if list(names).count(n) > 1})
         if twice:
             raise DesignError(f"{path}: [feet] names the {what} {twice[0]!r} twice ({list(names)!r}): "
-                              f"give each of the four legs once")
+                              f"give each of the {len(legs)} legs once")
     for f in foot_names:
         if f not in tree.site_names:
             hinged = f in tree.body_names

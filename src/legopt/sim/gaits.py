@@ -2,9 +2,12 @@
 down (duty factor) and the stride period, at the dogs' scale (0.48 m stance; sim/tasks.py scales
 them to other robots like the trot).
 
-Feet are ordered FL, FR, HL, HR; an offset is the fraction of a stride by which a foot's cycle
-leads. The trot's numbers are GaitConfig's (planner.py, which says why they are what they are);
-the others follow the animal gaits they are named after:
+Feet are ordered in pairs from the front, left first (FL, FR, HL, HR; a hexapod's L1, R1, L2, R2,
+L3, R3); an offset is the fraction of a stride by which a foot's cycle leads. Each gait is a rule
+of a foot's pair i (0 at the front) and side s (0 left, 1 right), so it holds for any number of
+pairs: on four legs it gives the offsets below, on six the trot's rule is the tripod (L1, R2, L3
+against R1, L2, R3) and the walk's a wave. The trot's numbers are GaitConfig's (planner.py, which
+says why they are what they are); the others follow the animal gaits they are named after:
 
 * walk  — four-beat lateral sequence HL, FL, HR, FR a quarter stride apart; a duty factor ≥ 0.75
           keeps at least three feet down (0.8: short four-foot phases at each hand-over);
@@ -21,27 +24,36 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Callable
 
 from ..errors import ConfigError
 
 
 @dataclass(frozen=True)
 class Gait:
-    phase_offsets: tuple[float, float, float, float]
+    offset: Callable[[int, int, int], float]  # (pair i, side s, pairs n) → the foot's phase offset, strides
     duty_factor: float | None = None  # None: the trot's (GaitConfig.duty_factor)
     stride_period: float | None = None  # s at the dogs' scale; None: the trot's
     min_duty: float = 0.0  # a duty factor the gait needs at least (walk: three feet always down)
     flight: bool = False  # all feet leave the ground together: the base bounces
     stepping: bool = True
 
+    def phase_offsets(self, feet: int = 4) -> tuple[float, ...]:
+        """The offsets of `feet` feet in pairs from the front, left first."""
+        if feet < 2 or feet % 2:
+            raise ConfigError(f"a gait needs the feet in left-right pairs, got {feet} feet")
+        n = feet // 2
+        return tuple(float(self.offset(k // 2, k % 2, n) % 1.0) for k in range(feet))
+
 
 GAITS = {
-    "stand": Gait((0.0, 0.0, 0.0, 0.0), stepping=False),
-    "walk": Gait((0.75, 0.25, 0.0, 0.5), duty_factor=0.8, stride_period=1.0, min_duty=0.75),
-    "trot": Gait((0.0, 0.5, 0.5, 0.0)),
-    "pace": Gait((0.0, 0.5, 0.0, 0.5), stride_period=0.5),
-    "bound": Gait((0.0, 0.0, 0.5, 0.5), stride_period=0.3),
-    "pronk": Gait((0.0, 0.0, 0.0, 0.0), duty_factor=0.8, stride_period=0.5, flight=True),
+    "stand": Gait(lambda i, s, n: 0.0, stepping=False),
+    # HL, FL, HR, FR a quarter stride apart on four legs: each side's feet from the hind one forward
+    "walk": Gait(lambda i, s, n: s / 2 - (n - 1 - i) / (2 * n), duty_factor=0.8, stride_period=1.0, min_duty=0.75),
+    "trot": Gait(lambda i, s, n: (i + s) / 2),  # the diagonals; on six legs the tripods
+    "pace": Gait(lambda i, s, n: s / 2, stride_period=0.5),
+    "bound": Gait(lambda i, s, n: i / 2, stride_period=0.3),
+    "pronk": Gait(lambda i, s, n: 0.0, duty_factor=0.8, stride_period=0.5, flight=True),
 }
 
 

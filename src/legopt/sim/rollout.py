@@ -34,13 +34,13 @@ class Trajectory(NamedTuple):
     q: jnp.ndarray  # (N, nq) MuJoCo qpos convention
     u: jnp.ndarray  # (N, nv) MuJoCo qvel convention
     tau: jnp.ndarray  # (N, nτ)
-    lam: jnp.ndarray  # (N, 4, 3) ground reaction forces on the feet, world frame
-    contact: jnp.ndarray  # (N, 4) planned contact flags
+    lam: jnp.ndarray  # (N, n_feet, 3) ground reaction forces on the feet, world frame
+    contact: jnp.ndarray  # (N, n_feet) planned contact flags
     udot: jnp.ndarray  # (N, nv)
     base_ref: jnp.ndarray  # (N, 3) planner base position reference
     base_vel_ref: jnp.ndarray  # (N, 3)
-    feet_pos: jnp.ndarray  # (N, 4, 3)
-    feet_ref: jnp.ndarray  # (N, 4, 3)
+    feet_pos: jnp.ndarray  # (N, n_feet, 3)
+    feet_ref: jnp.ndarray  # (N, n_feet, 3)
     loop_residual: jnp.ndarray  # (N,) max |f_CKC|, m
     loop_cond: jnp.ndarray  # (N, n_loops) condition number of each loop's passive-joint Jacobian
     range_violation: jnp.ndarray  # (N,) how far a hinge lies outside its range, rad (0: within)
@@ -82,7 +82,7 @@ KEPT_PER_RECORD_FLOAT = 8 * 4
 def check_horizon(topo, steps, batch: int = 1) -> None:
     """Refuse a horizon whose records cannot fit in this machine's memory, before anything is traced
     (2e9 steps would abort in XLA with std::bad_alloc; 1e20 is not even an int64)."""
-    per_step = batch * (52 + topo.nq + 2 * topo.nv + topo.nu_act + len(topo.loops)) * KEPT_PER_RECORD_FLOAT
+    per_step = batch * (10 * len(topo.feet) + 12 + topo.nq + 2 * topo.nv + topo.nu_act + len(topo.loops)) * KEPT_PER_RECORD_FLOAT
     need, have = steps * per_step, os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
     if need > have:
         what = "a rollout" if batch == 1 else f"{batch} rollouts at once"

@@ -168,11 +168,12 @@ def planner_numbers(t: Task, robot=None, gait: GaitConfig | None = None) -> dict
     gait = gait_for(robot) if gait is None else gait
     g = gaits.gait(t.gait)
     r = math.sqrt(_scale(robot))
-    trot = t.gait == "trot"
+    feet = 4 if robot is None else len(robot.topology.feet)
+    trot = t.gait == "trot" and len(gait.phase_offsets) == feet  # (GaitConfig's are a quadruped's)
     return {
         "stride_period": t.stride_period or (g.stride_period * r if g.stride_period else gait.stride_period),
         "duty_factor": t.duty_factor or g.duty_factor or gait.duty_factor,
-        "phase_offsets": tuple(gait.phase_offsets if trot else g.phase_offsets),
+        "phase_offsets": tuple(gait.phase_offsets if trot else g.phase_offsets(feet)),
         "swing_height": t.swing_height or gait.swing_height,
         "raibert_gain": gait.raibert_gain,
     }
