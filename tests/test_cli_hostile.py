@@ -194,7 +194,7 @@ def test_a_sweep_names_the_job_whose_folder_is_corrupted(finished, tmp_path, cap
 def test_nulls_in_json_carry_their_reason(capsys, monkeypatch):
     """A non-finite figure is null in strict JSON, and beside it `<name>_reason` says why."""
     from legopt.sim.evaluate import diverged, explain
-    from legopt.sim.rollout import Trajectory
+    from legopt.sim.record import Record
 
     def non_finite(self, x, mode="reverse"):
         aux = {"smav": float("nan"), "pq": 0.0, "pzr": 0.0, "barrier": 0.0, "cond_max": 0.0,
@@ -208,7 +208,7 @@ def test_nulls_in_json_carry_their_reason(capsys, monkeypatch):
     assert d["value_reason"] == d["gradient_reason"] and "the QP stopped converging" in d["value_reason"]
     # evaluate's (and simulate's) figures: the step at which the rollout diverged
     n = 20
-    tr = Trajectory(*(np.zeros((n, 3)) for _ in Trajectory._fields))
+    tr = Record(*(np.zeros((n, 3)) for _ in Record._fields))
     tr = tr._replace(tau=np.where(np.arange(n)[:, None] >= 7, np.nan, 0.0) * np.ones((n, 3)), qp_primal=np.zeros(n),
                      qp_dual=np.zeros(n))
     why = diverged(tr)

@@ -136,3 +136,15 @@ def test_the_import_graph_has_no_cycle():
     for m in sorted(graph):
         if m not in state:
             visit(m)
+
+
+@pytest.mark.parametrize("path", [p for p in MODULES if _layer(p) in ("control", "sim", "optimize")],
+                         ids=lambda p: str(p.relative_to(SRC)))
+def test_no_long_argument_lists(path):
+    """No function of control/, sim/ or optimize/ takes more than 6 parameters besides the Problem
+    (issue 29: what a run shares travels as the Problem, a control step's as its Controller)."""
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.Lambda)):
+            a = node.args
+            names = [x.arg for x in a.posonlyargs + a.args + a.kwonlyargs if x.arg not in ("self", "cls", "problem")]
+            assert len(names) <= 6, f"{path.relative_to(SRC)}:{node.lineno} takes {len(names)}: {', '.join(names)}"

@@ -17,7 +17,8 @@ from legopt.errors import ConfigError
 from legopt.sim.evaluate import context, evaluate
 from legopt.sim.problem import problem
 from legopt.sim.tasks import H, steps_of
-from legopt.validate.loop import Settings, Trace, ValidationResult, _substeps, save_npz, validate
+from legopt.sim.record import Record
+from legopt.validate.loop import Settings, ValidationResult, _substeps, save_npz, validate
 from legopt.validate.model import ModelTuning, ValidationError
 
 CI_DURATION = 1.0  # s: the 0.5 s settle, then the first swing of each diagonal
@@ -96,9 +97,13 @@ def test_metrics_are_metrics_py_of_the_traces(ci_runs):
     robot, p = _design(*CI_DESIGNS[0])
     ctx = context(problem(robot), p)
     rec = jax.tree_util.tree_map(np.asarray, res.traces)
-    ref = {k: float(m.value(rec, ctx)) for k, m in mt.METRICS.items()}
-    assert all(np.isfinite(list(ref.values())))  # 1 s of trot: the base travels, so every metric is defined
-    assert ref == pytest.approx({k: res.metrics[k] for k in mt.METRICS}, rel=1e-12)
+    for k, m in mt.METRICS.items():
+        ref = float(m.value(rec, ctx))
+        if res.metrics[k] is None:  # undefined (a cost of transport over too short a travel), and said why
+            assert not np.isfinite(ref) and k in mt.METRICS and f"{k}_reason" in res.metrics
+        else:
+            assert res.metrics[k] == pytest.approx(ref, rel=1e-12), k
+    assert all(res.metrics[k] is not None for k in mt.PAPER)
 
 
 def test_a_fall_is_reported_not_raised():
@@ -137,7 +142,7 @@ def _fake_result(rng, seconds=3.0):
     """A result with random traces on the controller's time grid (no simulation)."""
     topo = get_robot("dog-v2").topology
     n = round(seconds / H)
-    tr = Trace(*(np.zeros((n,)) for _ in Trace._fields))._replace(
+    tr = Record(*(np.zeros((n,)) for _ in Record._fields))._replace(
         t=np.arange(n) * H, u=rng.normal(size=(n, topo.nv)), tau=rng.normal(size=(n, topo.nu_act)) * 20)
     return ValidationResult("dog-v2", {"p1": 0.28}, "nominal-trot", 0.002, "implicitfast", n * H, n * H,
                             False, None, None, {}, {}, 0.0, tr, actuated_dofs=topo.actuated_dofs)

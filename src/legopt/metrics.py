@@ -12,7 +12,7 @@ With π_k = u_k ∘ Sᵀτ_k the power tuple (only actuated joints contribute), 
 The paper prints a factor h/N, but its Table II values and units are time averages.
 
 A metric sees a rollout's per-step records (`rec`: q, u, τ, contact, … with a leading step axis,
-sim.rollout.Trajectory or validate.loop.Trace) and the `Context` of the run: what it needs of the
+sim.record.Record, of either engine) and the `Context` of the run: what it needs of the
 robot (its actuated joints, its mass) and of the time grid.
 """
 
@@ -27,7 +27,10 @@ import jax.numpy as jnp
 from .errors import ConfigError
 
 GRAVITY = 9.81  # m/s²
-MIN_TRAVEL = 1e-3  # m: a run that moves its base less than this has no cost of transport
+# m: a run whose base travels less than this has no cost of transport. At 1 mm (before) an in-place
+# trot that drifted a few mm got a CoT of 34 (the zoo's A1, CROUCHED TROT): work divided by noise.
+# 5 cm is less than a tenth of what a trotting task covers after its ramp, and more than any drift.
+MIN_TRAVEL = 0.05
 
 
 class Context(NamedTuple):
@@ -74,7 +77,8 @@ def cost_of_transport(rec, ctx: Context):
 
 
 def _no_travel(rec) -> str:
-    return f"the base moved {float(travel(rec)) * 1e3:.1f} mm forward: no transport to divide by"
+    return (f"the base moved {float(travel(rec)) * 1e3:.1f} mm forward (less than {MIN_TRAVEL * 1e3:.0f} mm): "
+            f"no transport to divide by")
 
 
 @dataclass(frozen=True)

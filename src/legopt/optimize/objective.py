@@ -137,7 +137,7 @@ def design_losses(problem: Problem, barrier: Barrier, p, guess, s0: bool = True)
 
 
 def losses_of(problem: Problem, barrier: Barrier, trajs, p):
-    """design_losses from the rollouts of the problem's tasks (Trajectory fields with a leading task axis)."""
+    """design_losses from the rollouts of the problem's tasks (Record fields with a leading task axis)."""
     topo = problem.robot.topology
     w = jnp.array(problem.weights)
     w = w / jnp.sum(w)

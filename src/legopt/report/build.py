@@ -48,7 +48,7 @@ class _Design:
 
     def __init__(self, role: str, p):
         self.role, self.p = role, p
-        self.records = {e: {} for e in ENGINES}  # engine → task → Trajectory / Trace
+        self.records = {e: {} for e in ENGINES}  # engine → task → sim.record.Record
         self.metrics = {e: {} for e in ENGINES}  # engine → task → {smav, pq, pzr}
         self.tracking = {e: {} for e in ENGINES}  # engine → task → tracking figures
         self.falls = {}  # task → MuJoCo's cause

@@ -1,7 +1,6 @@
 """The report's plots, as PNG bytes: convergence of a run, and tracking over time per task.
 
-Records are our simulator's `Trajectory` or MuJoCo's `Trace` (the fields they share:
-t, q, u, base_ref, base_vel_ref, contact, feet_pos, loop_residual).
+Records are `sim.record.Record`s of either engine (our simulator's rollout, MuJoCo's loop).
 """
 
 from __future__ import annotations

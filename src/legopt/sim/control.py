@@ -22,6 +22,7 @@ from __future__ import annotations
 import math
 
 import jax.numpy as jnp
+import numpy as np
 
 from ..control.wbc import WBCConfig
 from ..designs.base import Parameter, Robot, with_parameters
@@ -94,19 +95,29 @@ def with_control(robot: Robot, names, tasks, gait=None, wbc: WBCConfig = WBCConf
     return with_parameters(robot, parameters(names, robot, tasks, gait, wbc))
 
 
-def apply(robot: Robot, p, ref, ts, wbc: WBCConfig):
-    """The stacked references `ref` (of tasks ts) with the numbers robot's control parameters set, as
-    functions of p."""
-    fields = ref._asdict()
+def masks(robot: Robot, ts) -> tuple[np.ndarray, ...]:
+    """Per control parameter of the robot (in `robot.control`'s order), which of the tasks ts it sets:
+    (len(ts),) booleans, the data `apply` needs of the tasks (sim/problem.py keeps them beside the
+    references, so a compiled rollout serves any task set of its size)."""
+    out = []
     for name in robot.control:
-        i = robot.names.index(name)
         task, what = _split(name)
         hit = {t.name for t in _targets(task, what, ts, strict=False)}
-        mask = jnp.asarray([t.name in hit for t in ts])
+        out.append(np.array([t.name in hit for t in ts]))
+    return tuple(out)
+
+
+def apply(robot: Robot, p, ref, mask, wbc: WBCConfig):
+    """The stacked references `ref` with the numbers robot's control parameters set, as functions of p,
+    in the tasks each one sets (`mask`: `masks` of those tasks)."""
+    fields = ref._asdict()
+    for name, m in zip(robot.control, mask):
+        i = robot.names.index(name)
+        _, what = _split(name)
         if what in WEIGHTS:
             j = WEIGHTS.index(what)
             col = fields["wbc_scale"][..., j]
-            fields["wbc_scale"] = fields["wbc_scale"].at[..., j].set(jnp.where(mask, p[i] / getattr(wbc, what), col))
+            fields["wbc_scale"] = fields["wbc_scale"].at[..., j].set(jnp.where(m, p[i] / getattr(wbc, what), col))
         else:
-            fields[what] = jnp.where(mask, p[i], fields[what])
+            fields[what] = jnp.where(m, p[i], fields[what])
     return type(ref)(**fields)

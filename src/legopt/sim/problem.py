@@ -3,10 +3,14 @@
 and checked once by `problem`, then handed whole to everything that runs a design: the rollout,
 `evaluate`, the objective, the MuJoCo loop.
 
-MJX's `Model` pattern: one registered pytree, the structure static (the robot, the tasks, the
-numbers that shape the computation: a jit compiles once per structure) and the references
-arrays. A robot with control parameters (sim/control.py) gets its references from the design
-vector at run time (`Problem.reference`), so their derivatives are exact.
+MJX's `Model` pattern: one registered pytree, the structure static (the robot and the numbers
+that shape the computation: a jit compiles once per structure) and the rest arrays: the
+references, the weights, and which tasks each control parameter sets. The tasks themselves
+(names, and the numbers the host's figures read) ride along outside the compile key, so one
+compilation serves every task set of a size (as it did before the Problem, when the references
+were an argument); no traced code reads them. A robot with control parameters (sim/control.py)
+gets its references from the design vector at run time (`Problem.reference`), so their
+derivatives are exact.
 """
 
 from __future__ import annotations
@@ -27,17 +31,18 @@ from . import tasks as tk
 from .rollout import check_horizon
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)  # (arrays inside: compared by identity, like a Robot)
 class Problem:
     robot: Robot  # static
-    tasks: tuple[tk.Task, ...]  # static: at the robot's scale
-    weights: tuple[float, ...]  # static: each task's weight in the weighted figures and the objective
     steps: int  # static: N, every task's horizon
     h: float  # static: control and integration step, s
     gait: GaitConfig  # static
     wbc: WBCConfig  # static
-    nominal_speed: float  # static: the robot's NOMINAL TROT speed (the scale of a speed tolerance), m/s
-    refs: Reference  # the tasks' references stacked on a leading axis (control parameters at their defaults)
+    refs: Reference  # array: the tasks' references stacked on a leading axis (control parameters at their defaults)
+    weights: np.ndarray  # array (T,): each task's weight in the weighted figures and the objective
+    control_masks: tuple  # arrays (T,) per control parameter of the robot: the tasks it sets
+    tasks: tuple[tk.Task, ...]  # host: at the robot's scale (outside the compile key: traced code never reads it)
+    nominal_speed: float  # host: the robot's NOMINAL TROT speed (the scale of a speed tolerance), m/s
 
     @property
     def names(self) -> tuple[str, ...]:
@@ -55,23 +60,24 @@ class Problem:
         """The stacked references with the control parameters of design vector p (JAX functions of p)."""
         if p is None or not self.robot.control:
             return self.refs
-        return control.apply(self.robot, p, self.refs, self.tasks, self.wbc)
+        return control.apply(self.robot, p, self.refs, self.control_masks, self.wbc)
 
     def subset(self, tasks) -> Problem:
         """The problem of some of its tasks (names or indices), with their weights: a worker's share of
         the tasks (optimize/split.py), one task for the MuJoCo loop."""
-        idx = [self.index(t) for t in tasks]
-        refs = jax.tree_util.tree_map(lambda a: a[np.asarray(idx)], self.refs)
+        idx = np.asarray([self.index(t) for t in tasks])
         ts = tuple(self.tasks[i] for i in idx)
-        return Problem(self.robot, ts, _weights(ts, [self.weights[i] for i in idx]), self.steps, self.h, self.gait,
-                       self.wbc, self.nominal_speed, refs)
+        return Problem(self.robot, self.steps, self.h, self.gait, self.wbc,
+                       jax.tree_util.tree_map(lambda a: a[idx], self.refs),
+                       np.asarray(_weights(ts, [float(self.weights[i]) for i in idx])),
+                       tuple(np.asarray(m)[idx] for m in self.control_masks), ts, self.nominal_speed)
 
     def __reduce__(self):  # to a worker process: the robot by its key (designs.robot_key), the rest as it is
         from ..designs import robot_key
 
-        refs = jax.tree_util.tree_map(np.asarray, self.refs)
-        return _rebuild, (robot_key(self.robot), self.tasks, self.weights, self.steps, self.h, self.gait, self.wbc,
-                          self.nominal_speed, refs)
+        arrays = jax.tree_util.tree_map(np.asarray, (self.refs, self.weights, self.control_masks))
+        return _rebuild, (robot_key(self.robot), self.steps, self.h, self.gait, self.wbc, *arrays, self.tasks,
+                          self.nominal_speed)
 
 
 def _rebuild(key, *rest):
@@ -80,9 +86,31 @@ def _rebuild(key, *rest):
     return Problem(from_key(key), *rest)
 
 
-jax.tree_util.register_dataclass(
-    Problem, data_fields=["refs"],
-    meta_fields=["robot", "tasks", "weights", "steps", "h", "gait", "wbc", "nominal_speed"])
+class _Host:
+    """The host-side fields of a Problem inside its pytree's static part, equal to any other: they
+    are not part of a compilation's key (see the module doc)."""
+
+    def __init__(self, tasks, nominal_speed):
+        self.tasks, self.nominal_speed = tasks, nominal_speed
+
+    def __eq__(self, other):
+        return isinstance(other, _Host)
+
+    def __hash__(self):
+        return 0
+
+
+def _flatten(pb: Problem):
+    return (pb.refs, pb.weights, pb.control_masks), (pb.robot, pb.steps, pb.h, pb.gait, pb.wbc,
+                                                       _Host(pb.tasks, pb.nominal_speed))
+
+
+def _unflatten(static, arrays):
+    robot, steps, h, gait, wbc, host = static
+    return Problem(robot, steps, h, gait, wbc, *arrays, host.tasks, host.nominal_speed)
+
+
+jax.tree_util.register_pytree_node(Problem, _flatten, _unflatten)
 
 
 def _weights(ts, weights) -> tuple[float, ...]:
@@ -120,5 +148,5 @@ def problem(robot: Robot, tasks=None, steps: int | None = None, weights=None, ga
     check_horizon(robot.topology, steps, len(ts))
     gait = tk.gait_for(robot) if gait is None else gait
     nominal = tk.task("nominal-trot", robot).speed
-    return Problem(robot, ts, _weights(ts, weights), steps, tk.H, gait, wbc, float(nominal),
-                   tk.reference(ts, robot, gait))
+    return Problem(robot, steps, tk.H, gait, wbc, tk.reference(ts, robot, gait), np.asarray(_weights(ts, weights)),
+                   control.masks(robot, ts), ts, float(nominal))

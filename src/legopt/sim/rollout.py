@@ -12,8 +12,6 @@ a pure function of the design vector p (and the host-computed stance guess), so
 from __future__ import annotations
 
 import os
-from typing import NamedTuple
-
 import jax
 import jax.numpy as jnp
 from jax.scipy.linalg import cho_factor, cho_solve
@@ -25,28 +23,7 @@ from ..errors import ConfigError
 from ..model import dynamics as dyn
 from ..model import loops
 from .initial_state import initial_state
-
-
-class Trajectory(NamedTuple):
-    """Per-step records (leading axis: step k = 0…N−1; q, u are the states the controller saw)."""
-
-    t: jnp.ndarray  # (N,)
-    q: jnp.ndarray  # (N, nq) MuJoCo qpos convention
-    u: jnp.ndarray  # (N, nv) MuJoCo qvel convention
-    tau: jnp.ndarray  # (N, nτ)
-    lam: jnp.ndarray  # (N, n_feet, 3) ground reaction forces on the feet, world frame
-    contact: jnp.ndarray  # (N, n_feet) planned contact flags
-    udot: jnp.ndarray  # (N, nv)
-    base_ref: jnp.ndarray  # (N, 3) planner base position reference
-    base_vel_ref: jnp.ndarray  # (N, 3)
-    feet_pos: jnp.ndarray  # (N, n_feet, 3)
-    feet_ref: jnp.ndarray  # (N, n_feet, 3)
-    loop_residual: jnp.ndarray  # (N,) max |f_CKC|, m
-    loop_cond: jnp.ndarray  # (N, n_loops) condition number of each loop's passive-joint Jacobian
-    range_violation: jnp.ndarray  # (N,) how far a hinge lies outside its range, rad (0: within)
-    qp_primal: jnp.ndarray  # (N,) QP primal residual
-    qp_dual: jnp.ndarray  # (N,) QP dual residual
-    qp_iterations: jnp.ndarray  # (N,) interior-point iterations the QP needed
+from .record import Record
 
 
 def project(topo, geom, q, feet_target, stance):
@@ -82,7 +59,8 @@ KEPT_PER_RECORD_FLOAT = 8 * 4
 def check_horizon(topo, steps, batch: int = 1) -> None:
     """Refuse a horizon whose records cannot fit in this machine's memory, before anything is traced
     (2e9 steps would abort in XLA with std::bad_alloc; 1e20 is not even an int64)."""
-    per_step = batch * (10 * len(topo.feet) + 12 + topo.nq + 2 * topo.nv + topo.nu_act + len(topo.loops)) * KEPT_PER_RECORD_FLOAT
+    per_step = batch * (13 * len(topo.feet) + 13 + topo.nq + 2 * topo.nv + 2 * topo.nu_act + len(topo.loops)) \
+        * KEPT_PER_RECORD_FLOAT  # the Record's floats a step
     need, have = steps * per_step, os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
     if need > have:
         what = "a rollout" if batch == 1 else f"{batch} rollouts at once"
@@ -91,7 +69,7 @@ def check_horizon(topo, steps, batch: int = 1) -> None:
                           f"(at most {have // per_step} steps)")
 
 
-def simulate(problem, p, guess, ref: pl.Reference, x0=None) -> Trajectory:
+def simulate(problem, p, guess, ref: pl.Reference, x0=None) -> Record:
     """Roll out one task of `problem` (its reference `ref`, a row of `problem.reference(p)`) from the
     stance state x0(p) (or from the given base-and-hinge q0 `x0`)."""
     robot, h = problem.robot, problem.h
@@ -109,8 +87,9 @@ def simulate(problem, p, guess, ref: pl.Reference, x0=None) -> Trajectory:
         D, tg, out, ps = control_step(ctrl, q, u, t, ps)
         u_next = u + h * out.udot
         q_next = project(topo, geom, dyn.integrate(q, u_next, h), tg.feet_pos, tg.contact)
-        rec = Trajectory(
-            t=t, q=q, u=u, tau=out.tau, lam=out.lam_feet, contact=tg.contact, udot=out.udot,
+        rec = Record(
+            t=t, time_engine=t, q=q, u=u, tau=out.tau, tau_cmd=out.tau, udot=out.udot, lam=out.lam_feet,
+            grf=out.lam_feet, contact=tg.contact,
             base_ref=tg.base.pos, base_vel_ref=tg.base.vel, feet_pos=D.feet_pos, feet_ref=tg.feet_pos,
             loop_residual=jnp.max(jnp.abs(loops.closure(topo, geom, q)), initial=0.0),
             loop_cond=loops.passive_condition_numbers(topo, geom, q), range_violation=topo.range_violation(q),
@@ -126,8 +105,8 @@ def simulate(problem, p, guess, ref: pl.Reference, x0=None) -> Trajectory:
     return traj
 
 
-def simulate_all(problem, p, guess, x0=None) -> Trajectory:
-    """`simulate` of every task of the problem at once (vmapped): the Trajectory fields gain a leading
+def simulate_all(problem, p, guess, x0=None) -> Record:
+    """`simulate` of every task of the problem at once (vmapped): the Record fields gain a leading
     task axis (pure JAX: what the objective differentiates)."""
     return jax.vmap(lambda ref: simulate(problem, p, guess, ref, x0))(problem.reference(p))
 

@@ -1,7 +1,7 @@
-"""Tracking figures: did the controller do its job? One implementation for our simulator's
-`Trajectory` and MuJoCo's validation trace, which share the fields read here:
+"""Tracking figures: did the controller do its job? One implementation for both engines' per-step
+records (sim.record.Record), of which it reads
 
-    t, q, tau, lam, contact, base_ref, feet_pos, loop_residual, loop_cond, qp_primal, qp_dual
+    t, q, tau, lam, contact, base_ref, feet_pos, loop_residual, loop_cond, range_violation, qp_primal, qp_dual
 
 (per control step; q in MuJoCo's qpos convention, lam the controller's contact forces, feet_pos
 the foot sites — sphere centres — whose heights at the first step are the ground's).
@@ -119,7 +119,7 @@ def tracking(rec, problem, i: int, stride_period: float | None = None) -> dict:
         "stance_drift_max_m": stance_drift(rec),
         "loop_residual_max_m": float(np.asarray(rec.loop_residual).max()),
         "loop_condition_max": float(np.asarray(rec.loop_cond).max(initial=0.0)),
-        "joint_range_violation_max_rad": float(np.asarray(getattr(rec, "range_violation", 0.0)).max(initial=0.0)),
+        "joint_range_violation_max_rad": float(np.asarray(rec.range_violation).max(initial=0.0)),
         "torque_max_Nm": float(np.abs(tau).max()),
         "friction_violation_N": float(fric.max()),
         "swing_force_max_N": float(np.abs(np.where(c, 0.0, lam)).max()),

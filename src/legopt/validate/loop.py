@@ -13,7 +13,7 @@ Timing: h/dt is not an integer for dt = 2 ms (4.15), so step k holds its torque 
 substeps whose start time, rounded to the MuJoCo grid, falls in [t_k, t_{k+1}):
 n_k = round((k+1)h/dt) − round(kh/dt) (4 or 5 at dt = 2 ms). MuJoCo's d.time at sample k is
 then round(kh/dt)·dt, within dt/2 of the controller's t_k = k·h, and the offset never
-accumulates (it is recorded as `time_mujoco`). The controller keeps t_k = k·h so the gait
+accumulates (it is recorded as the Record's `time_engine`). The controller keeps t_k = k·h so the gait
 schedule and base reference are exactly those of our simulator.
 
 MuJoCo model adjustments (`model.ModelTuning`, applied to the loaded MjModel; the exported MJCF
@@ -40,7 +40,7 @@ import time
 from dataclasses import dataclass, field, fields
 from functools import partial
 from pathlib import Path
-from typing import Callable, NamedTuple
+from typing import Callable
 
 import jax
 import jax.numpy as jnp
@@ -57,6 +57,7 @@ from ..files import atomic, strict
 from ..model import loops
 from ..sim.evaluate import context
 from ..sim.problem import Problem
+from ..sim.record import Record
 from ..sim.tracking import FALL_HEIGHT_M, FALL_ROLL_PITCH_DEG, SETTLE_CHECK, roll_pitch_deg, tracking
 from .model import ModelTuning, ValidationError, actuator_map, connect_sites, foot_forces, foot_geoms, load_model, warnings
 
@@ -89,28 +90,6 @@ class Settings:
     loop_consistent_state: bool = False
 
 
-class Trace(NamedTuple):
-    """Per control step k (leading axis), like `sim.rollout.Trajectory` where the fields are shared."""
-
-    t: np.ndarray  # (K,) controller time k·h
-    time_mujoco: np.ndarray  # (K,) MuJoCo's time at the sample
-    q: np.ndarray  # (K, nq) MuJoCo's qpos, the state the controller saw
-    u: np.ndarray  # (K, nv) MuJoCo's qvel
-    tau: np.ndarray  # (K, nτ) applied torques (clipped to the limits)
-    tau_cmd: np.ndarray  # (K, nτ) the controller's torques
-    contact: np.ndarray  # (K, 4) planned contact flags
-    grf: np.ndarray  # (K, 4, 3) MuJoCo's ground reaction forces on the feet, world frame, mean over the substeps
-    lam: np.ndarray  # (K, 4, 3) the controller's planned contact forces
-    base_ref: np.ndarray  # (K, 3)
-    base_vel_ref: np.ndarray  # (K, 3)
-    feet_pos: np.ndarray  # (K, 4, 3) foot sites (sphere centres), world
-    feet_ref: np.ndarray  # (K, 4, 3)
-    loop_residual: np.ndarray  # (K,) largest gap between a loop's two connect sites, m
-    loop_cond: np.ndarray  # (K, n_loops) passive-joint condition number of each loop
-    qp_primal: np.ndarray  # (K,)
-    qp_dual: np.ndarray  # (K,)
-
-
 @dataclass(frozen=True)
 class ValidationResult:
     robot: str
@@ -126,7 +105,7 @@ class ValidationResult:
     metrics: dict  # smav, pq, pzr from MuJoCo's applied torques and joint velocities (None: too short)
     tracking: dict
     wall_time_s: float
-    traces: Trace = field(repr=False)
+    traces: Record = field(repr=False)
     tau_limit: np.ndarray = field(repr=False, default=None)  # per τ entry, from the MJCF
     foot_radius: float = 0.0
     actuated_dofs: tuple[int, ...] = ()  # velocity index of each τ entry
@@ -149,9 +128,9 @@ def _control(ctrl: Controller, q, u, t, ps, consistent: bool):
         q, u = loops.consistent_state(ctrl.topo, ctrl.geom, q, u)
     _, tg, out, ps = control_step(ctrl, q, u, t, ps)
     diag = {
-        "contact": tg.contact, "base_ref": tg.base.pos, "base_vel_ref": tg.base.vel,
-        "lam": out.lam_feet, "feet_ref": tg.feet_pos,
-        "qp_primal": out.sol.primal_residual, "qp_dual": out.sol.dual_residual,
+        "contact": tg.contact, "base_ref": tg.base.pos, "base_vel_ref": tg.base.vel, "udot": out.udot,
+        "lam": out.lam_feet, "feet_ref": tg.feet_pos, "range_violation": ctrl.topo.range_violation(q),
+        "qp_primal": out.sol.primal_residual, "qp_dual": out.sol.dual_residual, "qp_iterations": out.sol.iterations,
         # how close each loop is to its singular pose (passive-joint Jacobian), for diagnosis
         "loop_cond": loops.passive_condition_numbers(ctrl.topo, ctrl.geom, q),
     }
@@ -205,7 +184,7 @@ def validate(problem: Problem, p, task=0, settings: Settings = Settings(), pertu
     ps = pl.planner_init(jnp.asarray(d.site_xpos[foot_site].copy()))
     warn0 = warnings(d)
 
-    rows: list[Trace] = []
+    rows: list[Record] = []
     fell, fall_time, cause = False, None, None
     for k in range(steps):
         t = k * h
@@ -233,7 +212,7 @@ def validate(problem: Problem, p, task=0, settings: Settings = Settings(), pertu
             mujoco.mj_step(m, d)
             grf += foot_forces(m, d, foot_index) / n  # the force of each substep (efc of its start)
         mujoco.mj_kinematics(m, d)  # site_xpos of the new state (mj_step leaves the pre-step ones)
-        rows.append(Trace(t=t, time_mujoco=d.time - n * s.dt, q=q, u=u, tau=applied, tau_cmd=tau, grf=grf,
+        rows.append(Record(t=t, time_engine=d.time - n * s.dt, q=q, u=u, tau=applied, tau_cmd=tau, grf=grf,
                           feet_pos=feet_now, loop_residual=gap, **diag))
         new = warnings(d) - warn0
         if new.any():
@@ -254,21 +233,22 @@ def validate(problem: Problem, p, task=0, settings: Settings = Settings(), pertu
     )
 
 
-def _stack(rows: list[Trace], topo) -> Trace:
-    """The per-step rows as one Trace of arrays (empty arrays of the right shapes if none)."""
+def _stack(rows: list[Record], topo) -> Record:
+    """The per-step rows as one Record of arrays (empty arrays of the right shapes if none)."""
     if rows:
-        return Trace(*(np.asarray(np.stack([np.asarray(v, dtype=float) for v in col])) for col in zip(*rows)))
+        return Record(*(np.asarray(np.stack([np.asarray(v, dtype=float) for v in col])) for col in zip(*rows)))
     nf = len(topo.feet)
-    shapes = {"q": (topo.nq,), "u": (topo.nv,), "tau": (topo.nu_act,), "tau_cmd": (topo.nu_act,), "contact": (nf,),
+    shapes = {"q": (topo.nq,), "u": (topo.nv,), "tau": (topo.nu_act,), "tau_cmd": (topo.nu_act,), "udot": (topo.nv,),
+              "contact": (nf,),
               "grf": (nf, 3), "lam": (nf, 3), "base_ref": (3,), "base_vel_ref": (3,), "feet_pos": (nf, 3),
               "feet_ref": (nf, 3), "loop_cond": (len(topo.loops),)}
-    return Trace(*(np.zeros((0, *shapes.get(f, ()))) for f in Trace._fields))
+    return Record(*(np.zeros((0, *shapes.get(f, ()))) for f in Record._fields))
 
 
 LOOP_SINGULAR_KAPPA = 100.0  # passive-joint condition number beyond which a loop is "near singular"
 
 
-def _singularity_note(tr: Trace, loop_names) -> str:
+def _singularity_note(tr: Record, loop_names) -> str:
     """Why a linkage robot may have fallen: the worst near-singular pose of its loops, if any.
 
     Measured on the Table II initial V3 designs: their exact-parallelogram pantographs go flat
@@ -302,7 +282,7 @@ def _fall_check(q, diag, tau, t, fall: FallCriteria) -> str | None:
 # --------------------------------------------------------------------------- figures
 
 
-def _metrics(tr: Trace, problem: Problem, p) -> dict:
+def _metrics(tr: Record, problem: Problem, p) -> dict:
     """Every registered metric exactly as metrics.py computes it in our simulator, from the applied τ
     and MuJoCo's qpos, qvel, per control step (None, with its reason, where a run leaves it undefined)."""
     if len(tr.t) < 2:
@@ -317,7 +297,7 @@ def _metrics(tr: Trace, problem: Problem, p) -> dict:
     return out
 
 
-def _tracking(tr: Trace, problem: Problem, tau_lim, foot_radius: float, stride_period: float | None = None) -> dict:
+def _tracking(tr: Record, problem: Problem, tau_lim, foot_radius: float, stride_period: float | None = None) -> dict:
     """The shared tracking figures (sim.tracking) and MuJoCo's own: saturation, measured swing
     forces, QP failures, the time offset, how deep the feet sink."""
     if len(tr.t) == 0:
@@ -329,7 +309,7 @@ def _tracking(tr: Trace, problem: Problem, tau_lim, foot_radius: float, stride_p
         "torque_saturation_fraction": float((np.abs(tr.tau_cmd) >= 0.99 * tau_lim).any(axis=1).mean()),
         "grf_swing_max_N": float(np.linalg.norm(tr.grf, axis=-1)[~stance].max(initial=0.0)),
         "qp_failures": int(bad.sum()),
-        "time_offset_max_s": float(np.abs(tr.time_mujoco - tr.t).max()),
+        "time_offset_max_s": float(np.abs(tr.time_engine - tr.t).max()),
         # how deep the foot spheres sink into the soft ground (site = sphere centre)
         "foot_penetration_max_m": float(np.maximum(foot_radius - tr.feet_pos[..., 2], 0.0).max()),
     })
@@ -337,7 +317,7 @@ def _tracking(tr: Trace, problem: Problem, tau_lim, foot_radius: float, stride_p
 
 
 def save_npz(result: ValidationResult, path) -> Path:
-    """Per-step traces (the Trace fields) and a JSON summary, written atomically."""
+    """Per-step traces (the Record fields) and a JSON summary, written atomically."""
     path = Path(path)
     with atomic(path) as tmp:
         with open(tmp, "wb") as f:  # a file object: numpy appends no second ".npz"
