@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import re
 import subprocess
 import sys
 import time
@@ -107,6 +108,12 @@ def study(name: str, model: str, steps: int, grad_steps: int, draft: bool) -> di
     return row
 
 
+def _portable(line: str, model: str) -> str:
+    """The line with the model's path on this machine written as the package path it came from."""
+    rel = model.split(":", 1)[-1]
+    return re.sub(r"(/\S*?)?/example-robot-data/" + re.escape(rel), model, line)
+
+
 def table(path) -> str:
     """docs/robots.md's table, from zoo.json."""
     d = json.loads(Path(path).read_text())
@@ -172,8 +179,8 @@ def main():
               flush=True)
     for model, says in REFUSED.items():
         code, _, err = legopt("robot", "init", model, "--out", str(ZOO_DIR / ".refused.toml"), json_out=False)
-        refused[model] = {"exit": code, "line": err, "expected": says, "ok": code == 2 and says in err
-                          and err.count("\n") == 0}
+        refused[model] = {"exit": code, "line": _portable(err, model), "expected": says,
+                          "ok": code == 2 and says in err and err.count("\n") == 0}
         print(f"refused {Path(model).name}: {refused[model]['ok']}", flush=True)
     write()
 
