@@ -118,11 +118,6 @@ def metric(name: str) -> Metric:
         raise ConfigError(f"unknown metric {name!r}; valid: {', '.join(METRICS)}") from None
 
 
-def values(rec, ctx: Context) -> dict:
-    """Every metric of one run, by name (JAX scalars)."""
-    return {name: m.value(rec, ctx) for name, m in METRICS.items()}
-
-
 def integrands(rec, ctx: Context) -> dict:
     """Per-step integrands, (N,) each, of the metrics that are time means of one."""
     return {name: m.integrand(rec, ctx) for name, m in METRICS.items() if m.integrand is not None}

@@ -111,4 +111,4 @@ def simulate_all(problem, p, guess, x0=None) -> Record:
     return jax.vmap(lambda ref: simulate(problem, p, guess, ref, x0))(problem.reference(p))
 
 
-rollouts = jax.jit(simulate_all)  # compiled once per problem structure (robot, tasks, horizon, controller)
+rollouts = jax.jit(simulate_all)  # compiled once per problem structure (robot, horizon, controller, number of tasks)
