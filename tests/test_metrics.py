@@ -69,3 +69,13 @@ def test_cli_metric_choices_are_the_registry(capsys):
     assert main(["gradient", "--metric", "energy"]) == 2
     err = capsys.readouterr().err
     assert "energy" in err and all(f"'{k}'" in err for k in mt.METRICS)
+
+
+def test_cost_of_transport_over_a_stand_is_refused_in_one_line(capsys):
+    """Table I holds a stand and an in-place trot: their cost of transport is undefined, so the
+    command refuses the objective by name before any rollout (exit 2, one line)."""
+    from legopt.cli import main
+
+    assert main(["gradient", "--robot", "dog-v2-femur", "--metric", "cost_of_transport", "--steps", "10"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "\n" not in err and "stand, crouched-trot" in err and "Traceback" not in err
