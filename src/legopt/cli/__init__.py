@@ -68,14 +68,15 @@ _positive = _number(float, "a number", 0)
 
 def build_parser() -> argparse.ArgumentParser:
     from .. import metrics as mt
-    from ..designs import DEFAULT_ROBOT, ROBOTS
+    from ..designs import DEFAULT_ROBOT, ROBOTS, VARIANTS
     from ..optimize.config import METHODS
     from ..optimize.objective import MODES
     from ..sim import tasks as tk
     from . import commands as c
     from . import show
 
-    robots, metrics, tasks = ", ".join(ROBOTS), list(mt.METRICS), ", ".join(tk.TASKS)
+    robots = ", ".join(ROBOTS) + ", " + VARIANTS
+    metrics, tasks = list(mt.METRICS), ", ".join(tk.TASKS)
     parser = _Parser(prog="legopt", description=__doc__.split("\n\n")[0])
     parser.add_argument("--version", action="version", version=f"legopt {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)

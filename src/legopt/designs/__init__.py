@@ -9,6 +9,7 @@ from .draft import draft
 from .imported import file_mass
 from .robot_file import load_robot_file
 from .dog_v2 import DOG_V2, DOG_V2_FEMUR
+from . import dog_v3
 from .dog_v3 import DOG_V3
 from .motors import DOG_MOTOR, with_motors
 
@@ -19,6 +20,7 @@ DOG_V3_MOTORS = with_motors(DOG_V3, DOG_MOTOR, "dog-v3-motors", "Dog V3 with mot
                             "a 16:1 gear on every actuated joint (designs/motors.py)")
 ROBOTS = {r.name: r for r in (DOG_V2, DOG_V2_FEMUR, DOG_V3, DOG_V2_MOTORS, DOG_V3_MOTORS)}
 DEFAULT_ROBOT = "dog-v3"
+VARIANTS = "dog-v3:key=value,… (another reading of the paper's Dog V3: docs/robots.md)"  # beside ROBOTS, for help
 BASELINE_ROBOT = "dog-v2"  # the comparison baseline of Table II
 
 
@@ -29,11 +31,14 @@ def get_robot(name: str) -> Robot:
         if not path.is_file():
             raise DesignError(f"robot file {name} not found")
         return _robot_file(path, path.stat().st_mtime_ns)
+    if isinstance(name, str) and name.startswith("dog-v3:"):
+        return dog_v3.parse(name)  # Dog V3 under another reading of the paper (dog_v3.Convention)
     try:
         return ROBOTS[name]
     except (KeyError, TypeError):
-        raise DesignError(f"unknown robot {name!r}; valid robots: {', '.join(ROBOTS)}, or a robot file "
-                          f"(path/to/robot.toml)") from None
+        conventions = "; ".join(f"{k}={'|'.join(v)}" for k, v in dog_v3.OPTIONS.items())
+        raise DesignError(f"unknown robot {name!r}; valid robots: {', '.join(ROBOTS)}, dog-v3:key=value,… "
+                          f"(a Dog V3 convention: {conventions}), or a robot file (path/to/robot.toml)") from None
 
 
 def robot_key(robot: Robot) -> tuple:
@@ -62,5 +67,5 @@ def _robot_file(path: Path, mtime_ns: int) -> Robot:
     return load_robot_file(path)
 
 
-__all__ = ["ROBOTS", "DEFAULT_ROBOT", "BASELINE_ROBOT", "Design", "Parameter", "Robot", "get_robot", "load_design",
+__all__ = ["ROBOTS", "VARIANTS", "DEFAULT_ROBOT", "BASELINE_ROBOT", "Design", "Parameter", "Robot", "get_robot", "load_design",
            "read_design_file", "robot_key", "from_key", "with_parameters", "model_file", "file_mass", "draft"]

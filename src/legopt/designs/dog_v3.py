@@ -18,27 +18,37 @@ loop is cut at its coupler's far end (sites `*_coupler_end` ≡ `knee_lever` /
 Link masses are constant (femur 0.90, shank 0.60, foot 0.40, crank 0.10, upper coupler
 0.20, lower coupler 0.17 kg); as in the paper, rotational inertias are computed once at
 the default design and kept, while each centre of mass stays at its link's middle.
+
+What the paper leaves open (ξ's zero and sense, the assembly modes, the side of the lower
+levers, where the masses sit) is a `Convention`; ``dog-v3:xi=backward-down,lower=crossed``
+names a variant (`variant`, `parse`), and plain ``dog-v3`` is the one above. The convention
+study (scripts/conventions.py, docs/results.md) measures which of them fits Table II.
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass, fields
+from functools import cache
+
 import jax.numpy as jnp
 import numpy as np
 
-from ..errors import InfeasibleDesignError
-from ..model.tree import PITCH_AXIS, ROLL_AXIS, Guide
+from ..errors import DesignError, InfeasibleDesignError
+from ..model.tree import PITCH_AXIS, ROLL_AXIS, Guide, combine
 from .base import Parameter, Robot
 from .quadruped import (
     DOWN,
     FOOT_RADIUS,
     L0,
     LEGS,
+    M0,
     NOMINAL_HEIGHT,
     BodyGeom,
     LegTemplate,
     assemble_geometry,
     assemble_topology,
     base_body,
+    point_mass,
     haa_body,
     rod,
     two_link_geometry,
@@ -88,6 +98,71 @@ PRESETS = {
 }
 
 MASSES = {"femur": 0.90, "tibia": 0.60, "foot": 0.40, "crank": 0.10, "upper_coupler": 0.20, "lower_coupler": 0.17}
+HIP_SHARE = 0.52  # mass="hip": the femur study's actuator share of M0 (docs/design.md), split between H and T
+
+
+@dataclass(frozen=True)
+class Convention:
+    """One reading of what the paper leaves open about the hind leg (issue 34); the defaults are
+    docs/design.md's.
+
+    * xi: where ξ = 0 points, the leg's +x (forward) or −x (backward), and which way a positive ξ
+      turns the ground link H→T, toward up or down (the paper: "the angle ξ with respect to the
+      x-axis", its frame not drawn);
+    * upper, lower: each chain's assembly mode at the stance pose, open (the branch nearest the
+      parallelogram: crank parallel to the knee lever, foot parallel to the femur) or crossed;
+    * levers: b1 (on the femur, pivot K) and b3 (on the foot, pivot P) at +π/2 (front), −π/2
+      (back) or π (inline: along their link, toward its proximal joint) from their link;
+    * mass: links (each centre of mass at its link's middle), fixed (each where it is at the
+      default design: "inertial properties kept constant" read literally) or hip (52 % of M0 in
+      the H and T actuators, on the hip, the rest in the links in proportion).
+    """
+
+    xi: str = "forward-up"
+    upper: str = "open"
+    lower: str = "open"
+    levers: str = "front"
+    mass: str = "links"
+
+    def __post_init__(self):
+        for f in fields(self):
+            if getattr(self, f.name) not in OPTIONS[f.name]:
+                raise DesignError(f"unknown Dog V3 convention {f.name}={getattr(self, f.name)!r}; valid: "
+                                  f"{', '.join(OPTIONS[f.name])}")
+
+    @classmethod
+    def parse(cls, text: str) -> "Convention":
+        """'xi=backward-down,lower=crossed' (any order; omitted keys keep the default)."""
+        values = {}
+        for item in filter(None, text.split(",")):
+            key, eq, value = item.partition("=")
+            if not eq or key.strip() not in OPTIONS:
+                raise DesignError(f"bad Dog V3 convention {item!r}: expected key=value with key one of "
+                                  f"{', '.join(OPTIONS)}")
+            values[key.strip()] = value.strip()
+        return cls(**values)
+
+    @property
+    def name(self) -> str:
+        """The robot's name: dog-v3, or dog-v3:key=value,… listing what differs from the default."""
+        changed = [f"{f.name}={getattr(self, f.name)}" for f in fields(self) if getattr(self, f.name) != f.default]
+        return "dog-v3" + (":" + ",".join(changed) if changed else "")
+
+    def xi_angle(self, xi):
+        """The ground link's planar angle (CCW in x–z from +x, as `polar_to_xyz`) for the parameter ξ."""
+        zero, sense = {"forward-up": (0.0, 1), "forward-down": (0.0, -1), "backward-up": (np.pi, -1),
+                       "backward-down": (np.pi, 1)}[self.xi]
+        return zero + sense * xi
+
+    @property
+    def lever(self) -> float:
+        """Angle of b1 from the femur and of b3 from the foot."""
+        return {"front": np.pi / 2, "back": -np.pi / 2, "inline": np.pi}[self.levers]
+
+
+OPTIONS = {"xi": ("forward-up", "forward-down", "backward-up", "backward-down"), "upper": ("open", "crossed"),
+           "lower": ("open", "crossed"), "levers": ("front", "back", "inline"), "mass": ("links", "fixed", "hip")}
+DEFAULT = Convention()
 
 HIND_TEMPLATE = LegTemplate(
     bodies=(
@@ -113,9 +188,12 @@ HIND_TEMPLATE = LegTemplate(
     foot="foot",
 )
 
-TOPOLOGY = assemble_topology(
-    "dog-v3", {leg: (two_link_template() if leg[0] == "F" else HIND_TEMPLATE) for leg in LEGS}
-)
+
+def _topology(name: str):
+    return assemble_topology(name, {leg: (two_link_template() if leg[0] == "F" else HIND_TEMPLATE) for leg in LEGS})
+
+
+TOPOLOGY = _topology("dog-v3")
 
 
 def _lengths(p):
@@ -128,27 +206,42 @@ _REF = _lengths(np.array([p.default for p in PARAMETERS]))
 _REF_LINK = {"femur": "a3", "tibia": "b2", "foot": "f", "crank": "a1", "upper_coupler": "a5", "lower_coupler": "b4"}
 
 
-def _link(body: str, length):
-    """Constant mass and inertia (from the default design), com at the current link's middle."""
+def _link(body: str, length, conv: Convention):
+    """Constant mass and inertia (from the default design); the com at the current link's middle,
+    or at the default design's (mass="fixed")."""
     m, _, inertia = rod(MASSES[body], _REF[_REF_LINK[body]])
-    return m, jnp.array([0.0, 0.0, -0.5]) * length, inertia
+    share = 1.0 - HIP_SHARE if conv.mass == "hip" else 1.0
+    at = _REF[_REF_LINK[body]] if conv.mass == "fixed" else length
+    return share * m, jnp.array([0.0, 0.0, -0.5]) * at, share * inertia
 
 
-def hind_leg_geometry(leg: str, p):
+def _hip(leg: str, g, conv: Convention) -> BodyGeom:
+    body = haa_body(leg)
+    if conv.mass != "hip":
+        return body
+    xi = conv.xi_angle(g["xi"])
+    T = g["a2"] * jnp.array([jnp.cos(xi), 0.0, jnp.sin(xi)])
+    parts = [(body.mass, body.com, body.inertia), point_mass(HIP_SHARE * M0 / 2, jnp.zeros(3)),
+             point_mass(HIP_SHARE * M0 / 2, T)]
+    return BodyGeom(body.polar, *combine(*parts))
+
+
+def hind_leg_geometry(leg: str, p, conv: Convention = DEFAULT):
     g = _lengths(p)
+    lever = DOWN + conv.lever  # the lower levers' direction in their link's frame
+    E = jnp.array([g["b1"] * jnp.cos(lever), -g["a3"] + g["b1"] * jnp.sin(lever)])  # in the femur frame (x, z)
     bodies = [
-        haa_body(leg),
-        BodyGeom((0.0, 0.0, 0.0), *_link("femur", g["a3"])),
-        BodyGeom((g["a3"], DOWN, 0.0), *_link("tibia", g["b2"])),
-        BodyGeom((g["b2"], DOWN, 0.0), *_link("foot", g["f"])),
-        # E = K + b1 at +π/2 from the femur, i.e. (b1, −a3) in the femur frame
-        BodyGeom((jnp.hypot(g["a3"], g["b1"]), jnp.arctan2(-g["a3"], g["b1"]), 0.0), *_link("lower_coupler", g["b4"])),
-        BodyGeom((g["a2"], g["xi"], 0.0), *_link("crank", g["a1"])),
-        BodyGeom((g["a1"], DOWN, 0.0), *_link("upper_coupler", g["a5"])),
+        _hip(leg, g, conv),
+        BodyGeom((0.0, 0.0, 0.0), *_link("femur", g["a3"], conv)),
+        BodyGeom((g["a3"], DOWN, 0.0), *_link("tibia", g["b2"], conv)),
+        BodyGeom((g["b2"], DOWN, 0.0), *_link("foot", g["f"], conv)),
+        BodyGeom((jnp.hypot(E[0], E[1]), jnp.arctan2(E[1], E[0]), 0.0), *_link("lower_coupler", g["b4"], conv)),
+        BodyGeom((g["a2"], conv.xi_angle(g["xi"]), 0.0), *_link("crank", g["a1"], conv)),
+        BodyGeom((g["a1"], DOWN, 0.0), *_link("upper_coupler", g["a5"], conv)),
     ]
     sites = [
         (g["a4"], DOWN + jnp.pi, 0.0),  # knee lever tip D
-        (g["b3"], DOWN + jnp.pi / 2, 0.0),  # ankle lever tip G
+        (g["b3"], lever, 0.0),  # ankle lever tip G
         (g["f"], DOWN, 0.0),  # foot F
         (g["a5"], DOWN, 0.0),  # upper coupler end ≡ D
         (g["b4"], DOWN, 0.0),  # lower coupler end ≡ G
@@ -156,14 +249,20 @@ def hind_leg_geometry(leg: str, p):
     return bodies, sites
 
 
-def build(p):
-    p = jnp.asarray(p, dtype=float)
-    bodies, sites = [base_body()], []
-    for leg in LEGS:
-        b, s = two_link_geometry(leg, jnp.asarray(0.28), 0.0) if leg[0] == "F" else hind_leg_geometry(leg, p)
-        bodies += b
-        sites += s
-    return assemble_geometry(bodies, sites)
+def _builder(conv: Convention):
+    def build(p):
+        p = jnp.asarray(p, dtype=float)
+        bodies, sites = [base_body()], []
+        for leg in LEGS:
+            b, s = two_link_geometry(leg, jnp.asarray(0.28), 0.0) if leg[0] == "F" else hind_leg_geometry(leg, p, conv)
+            bodies += b
+            sites += s
+        return assemble_geometry(bodies, sites)
+
+    return build
+
+
+build = _builder(DEFAULT)
 
 
 def _e(a):
@@ -174,8 +273,8 @@ def _angle(v):
     return float(np.arctan2(v[1], v[0]))
 
 
-def _circle_point(c1, r1, c2, r2, near, loop, params, what):
-    """The intersection of two circles closest to `near` (the intended assembly mode)."""
+def _circle_point(c1, r1, c2, r2, near, loop, params, what, mode="open"):
+    """The intersection of two circles closest to `near` (mode "open"), or the other one ("crossed")."""
     d = float(np.linalg.norm(c2 - c1))
     if not abs(r1 - r2) <= d <= r1 + r2:
         raise InfeasibleDesignError(
@@ -188,16 +287,19 @@ def _circle_point(c1, r1, c2, r2, near, loop, params, what):
     h = np.sqrt(max(r1**2 - a**2, 0.0))
     mid = c1 + a * (c2 - c1) / d
     perp = np.array([-(c2 - c1)[1], (c2 - c1)[0]]) / d
-    cands = [mid + h * perp, mid - h * perp]
-    return min(cands, key=lambda x: np.linalg.norm(x - near))
+    cands = sorted([mid + h * perp, mid - h * perp], key=lambda x: np.linalg.norm(x - near))
+    return cands[0] if mode == "open" else cands[1]
 
 
-def hind_leg_guess(p, leg: str = "HL"):
+def hind_leg_guess(p, leg: str = "HL", conv: Convention = DEFAULT):
     """Hinge angles (HAA, H, K, P, E, T, C) of the zigzag stance with the foot under the hip.
 
-    Treats the foot as parallel to the femur (exact for a pantograph) to place femur and
-    tibia by two-link inverse kinematics, then closes each loop by intersecting circles,
-    choosing the branch nearest the parallelogram configuration. Newton refines it.
+    Places femur and tibia by two-link inverse kinematics treating the foot as parallel to the
+    femur (exact for an open pantograph; the stance solve corrects the rest), then, for a crossed
+    lower chain (which turns the foot far from that), corrects the hip and knee angles by a few
+    Newton steps on the foot's position through the lower chain. Each loop closes by intersecting circles,
+    choosing the branch nearest the parallelogram configuration (or the other one, where the
+    convention says "crossed"). The stance solve refines it.
     """
     g = {k: float(v) for k, v in _lengths(np.asarray(p, dtype=float)).items()}
     if g["f"] < MIN_FOOT:
@@ -216,54 +318,88 @@ def hind_leg_guess(p, leg: str = "HL"):
             f"{(g['a3'] + g['f']) * 1e3:.1f} mm and b2 = {g['b2'] * 1e3:.1f} mm (parameters a3, b2)",
             params=("a3", "b2"),
         ) from None
-    K = g["a3"] * _e(phi_f)
-    P = K + g["b2"] * _e(phi_t)
     lower, upper = f"{leg}_lower_four_bar", f"{leg}_upper_five_bar"
-    E = K + g["b1"] * _e(phi_f + np.pi / 2)
-    G = _circle_point(P, g["b3"], E, g["b4"], P + g["b3"] * _e(phi_f + np.pi / 2), lower,
-                      ("b1", "b2", "b3", "b4"), "|PE|")
-    phi_foot = _angle(G - P) - np.pi / 2
+
+    def lower_chain(phi_f, phi_t):
+        K = g["a3"] * _e(phi_f)
+        P = K + g["b2"] * _e(phi_t)
+        E = K + g["b1"] * _e(phi_f + conv.lever)
+        G = _circle_point(P, g["b3"], E, g["b4"], P + g["b3"] * _e(phi_f + conv.lever), lower,
+                          ("b1", "b2", "b3", "b4"), "|PE|", conv.lower)
+        phi_foot = _angle(G - P) - conv.lever
+        return K, P, E, G, phi_foot, P + g["f"] * _e(phi_foot) - np.array([0.0, -depth])
+
+    x = np.array([phi_f, phi_t])
+    for _ in range(60 if conv.lower == "crossed" else 0):  # the foot under the hip through the lower chain
+        miss = lower_chain(*x)[-1]  # (2 × 2 Newton, FD Jacobian, steps ≤ 0.1 rad: the branch must not jump)
+        if np.abs(miss).max() < 1e-10:
+            break
+        try:
+            J = np.stack([(lower_chain(*(x + d))[-1] - miss) / 1e-7 for d in np.eye(2) * 1e-7], axis=1)
+            step = np.linalg.solve(J, miss)
+            x_new = x - step * min(1.0, 0.1 / np.abs(step).max())
+            lower_chain(*x_new)
+        except (InfeasibleDesignError, np.linalg.LinAlgError):
+            break  # the chain cannot close on the way: leave it to the stance solve
+        x = x_new
+    phi_f, phi_t = x
+    K, P, E, G, phi_foot, _ = lower_chain(phi_f, phi_t)
     phi_lc = _angle(G - E)
-    T = g["a2"] * _e(g["xi"])
+    T = g["a2"] * _e(conv.xi_angle(g["xi"]))
     D = K + g["a4"] * _e(phi_t + np.pi)
     C = _circle_point(T, g["a1"], D, g["a5"], T + g["a1"] * _e(phi_t + np.pi), upper,
-                      ("a1", "a2", "a3", "a4", "a5", "xi"), "|TD|")
+                      ("a1", "a2", "a3", "a4", "a5", "xi"), "|TD|", conv.upper)
     phi_c, phi_cd = _angle(C - T), _angle(D - C)
     return np.array([0.0, phi_f - DOWN, phi_t - phi_f, phi_foot - phi_t, phi_lc - phi_f, phi_c - DOWN, phi_cd - phi_c])
 
 
-def initial_guess(p):
-    q = []
-    for leg in LEGS:
-        if leg[0] == "F":
-            phi_f, phi_s = two_link_ik(0.28, L0 - 0.28, NOMINAL_HEIGHT - FOOT_RADIUS)
-            q += [0.0, phi_f - DOWN, phi_s - phi_f]
-        else:
-            q += list(hind_leg_guess(p, leg))
-    return np.array(q)
+def _guesser(conv: Convention):
+    def initial_guess(p):
+        q = []
+        for leg in LEGS:
+            if leg[0] == "F":
+                phi_f, phi_s = two_link_ik(0.28, L0 - 0.28, NOMINAL_HEIGHT - FOOT_RADIUS)
+                q += [0.0, phi_f - DOWN, phi_s - phi_f]
+            else:
+                q += list(hind_leg_guess(p, leg, conv))
+        return np.array(q)
+
+    return initial_guess
 
 
-def guides(p, tol: float = PARALLELOGRAM_TOL) -> tuple[Guide, ...]:
-    """Redundant links of the hind legs' exact parallelograms (see `Guide`).
+initial_guess = _guesser(DEFAULT)
 
-    Lower four-bar with b1 = b3, b2 = b4: the foot stays parallel to the femur, q_K + q_P = const.
-    Its change point (tibia ⟂ femur) lies 12° of knee flexion from the stance pose of the Table II
-    initial designs, so every hind swing passes it. Upper loop with a2 = 0, a1 = a4, a3 = a5: the
-    crank stays parallel to the knee lever, q_T − q_H − q_K = const (its change point, a straight or
-    folded knee, is never reached; the guide is added for the same reason all the same).
-    The tolerance is a switch, not a continuum: a four-bar just inside it whose b1 + b2 exceeds
-    b3 + b4 cannot close in a band around the change point (≈ 2.4° at 1e-5 m) and is carried
-    through it by the guide with a gap of that order; one just outside it gets no guide and,
-    passing within microns of flat, may leave its branch in MuJoCo like a bare parallelogram.
-    """
-    g = _lengths(np.asarray(p, dtype=float))
-    out = []
-    for leg in (leg for leg in LEGS if leg[0] == "H"):
-        if abs(g["b1"] - g["b3"]) <= tol and abs(g["b2"] - g["b4"]) <= tol:
-            out.append(Guide(f"{leg}_lower_four_bar_guide", ((f"{leg}_K", 1.0), (f"{leg}_P", 1.0))))
-        if g["a2"] <= tol and abs(g["a1"] - g["a4"]) <= tol and abs(g["a3"] - g["a5"]) <= tol:
-            out.append(Guide(f"{leg}_upper_five_bar_guide", ((f"{leg}_T", 1.0), (f"{leg}_H", -1.0), (f"{leg}_K", -1.0))))
-    return tuple(out)
+
+def _guider(conv: Convention):
+    def guides(p, tol: float = PARALLELOGRAM_TOL) -> tuple[Guide, ...]:
+        """Redundant links of the hind legs' exact parallelograms (see `Guide`).
+
+        Lower four-bar with b1 = b3, b2 = b4 (open mode): the foot stays parallel to the femur,
+        q_K + q_P = const. With the levers in front of their links its change point (tibia ⟂
+        femur) lies 12° of knee flexion from the stance pose of the Table II initial designs, so
+        every hind swing passes it. Upper loop with a2 = 0, a1 = a4, a3 = a5 (open mode): the crank
+        stays parallel to the knee lever, q_T − q_H − q_K = const (its change point, a straight or
+        folded knee, is never reached; the guide is added for the same reason all the same). A
+        crossed chain (an antiparallelogram) keeps no such relation and gets no guide.
+        The tolerance is a switch, not a continuum: a four-bar just inside it whose b1 + b2 exceeds
+        b3 + b4 cannot close in a band around the change point (≈ 2.4° at 1e-5 m) and is carried
+        through it by the guide with a gap of that order; one just outside it gets no guide and,
+        passing within microns of flat, may leave its branch in MuJoCo like a bare parallelogram.
+        """
+        g = _lengths(np.asarray(p, dtype=float))
+        out = []
+        for leg in (leg for leg in LEGS if leg[0] == "H"):
+            if conv.lower == "open" and abs(g["b1"] - g["b3"]) <= tol and abs(g["b2"] - g["b4"]) <= tol:
+                out.append(Guide(f"{leg}_lower_four_bar_guide", ((f"{leg}_K", 1.0), (f"{leg}_P", 1.0))))
+            if (conv.upper == "open" and g["a2"] <= tol and abs(g["a1"] - g["a4"]) <= tol
+                    and abs(g["a3"] - g["a5"]) <= tol):
+                out.append(Guide(f"{leg}_upper_five_bar_guide", ((f"{leg}_T", 1.0), (f"{leg}_H", -1.0), (f"{leg}_K", -1.0))))
+        return tuple(out)
+
+    return guides
+
+
+guides = _guider(DEFAULT)
 
 
 def assembly_modes(topo, body_p, site_p) -> dict[str, float]:
@@ -286,15 +422,28 @@ def assembly_modes(topo, body_p, site_p) -> dict[str, float]:
     return out
 
 
-DOG_V3 = Robot(
-    "dog-v3",
-    "Dog V3: two-link front legs, three-segment hind legs with an upper five-bar and a lower four-bar",
-    TOPOLOGY,
-    PARAMETERS,
-    build,
-    initial_guess,
-    NOMINAL_HEIGHT,
-    presets=PRESETS,
-    guides=guides,
-    assembly_modes=assembly_modes,
-)
+@cache  # one Robot per convention (jit caches key on the Robot): at most 144 of them
+def variant(conv: Convention = DEFAULT) -> Robot:
+    """Dog V3 under convention `conv`; the same parameters and presets, read that way."""
+    default = conv == DEFAULT
+    what = "" if default else f" (convention {conv.name.partition(':')[2]})"
+    return Robot(
+        conv.name,
+        "Dog V3: two-link front legs, three-segment hind legs with an upper five-bar and a lower four-bar" + what,
+        TOPOLOGY if default else _topology(conv.name),
+        PARAMETERS,
+        build if default else _builder(conv),
+        initial_guess if default else _guesser(conv),
+        NOMINAL_HEIGHT,
+        presets=PRESETS,
+        guides=guides if default else _guider(conv),
+        assembly_modes=assembly_modes,
+    )
+
+
+def parse(name: str) -> Robot:
+    """The robot a name dog-v3:key=value,… names (see `Convention`)."""
+    return variant(Convention.parse(name.partition(":")[2]))
+
+
+DOG_V3 = variant(DEFAULT)
