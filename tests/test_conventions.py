@@ -23,10 +23,13 @@ def test_names_round_trip_and_the_default_is_dog_v3():
 
 @pytest.mark.parametrize("name, culprit", [("dog-v3:xi=sideways", "xi='sideways'"),
                                            ("dog-v3:spring=on", "spring=on"), ("dog-v3:lower", "lower")])
-def test_a_bad_convention_names_the_culprit(name, culprit):
+def test_a_bad_convention_names_the_culprit(name, culprit, capsys):
     with pytest.raises(DesignError, match="valid|expected") as e:
         get_robot(name)
     assert culprit in str(e.value)
+    assert main(["info", "--robot", name]) == 2  # the command: one line, exit 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and culprit in err[0]
 
 
 def test_xi_readings_are_the_default_at_another_angle():

@@ -193,8 +193,6 @@ def _topology(name: str):
     return assemble_topology(name, {leg: (two_link_template() if leg[0] == "F" else HIND_TEMPLATE) for leg in LEGS})
 
 
-TOPOLOGY = _topology("dog-v3")
-
 
 def _lengths(p):
     """The parameters by name (NumPy or JAX), plus the foot segment f = L0 − a3 − b2."""
@@ -262,8 +260,6 @@ def _builder(conv: Convention):
     return build
 
 
-build = _builder(DEFAULT)
-
 
 def _e(a):
     return np.array([np.cos(a), np.sin(a)])
@@ -289,6 +285,25 @@ def _circle_point(c1, r1, c2, r2, near, loop, params, what, mode="open"):
     perp = np.array([-(c2 - c1)[1], (c2 - c1)[0]]) / d
     cands = sorted([mid + h * perp, mid - h * perp], key=lambda x: np.linalg.norm(x - near))
     return cands[0] if mode == "open" else cands[1]
+
+
+def _foot_under_hip(miss, x):
+    """Hip and knee angles x that zero the foot's miss(x) (2 × 2 Newton, FD Jacobian, steps ≤ 0.1 rad
+    so the branch cannot jump); where the chain cannot close on the way, the last good x (the stance
+    solve takes it from there)."""
+    for _ in range(60):
+        m = miss(x)
+        if np.abs(m).max() < 1e-10:
+            break
+        try:
+            J = np.stack([(miss(x + d) - m) / 1e-7 for d in np.eye(2) * 1e-7], axis=1)
+            step = np.linalg.solve(J, m)
+            x_new = x - step * min(1.0, 0.1 / np.abs(step).max())
+            miss(x_new)
+        except (InfeasibleDesignError, np.linalg.LinAlgError):
+            break
+        x = x_new
+    return x
 
 
 def hind_leg_guess(p, leg: str = "HL", conv: Convention = DEFAULT):
@@ -329,20 +344,8 @@ def hind_leg_guess(p, leg: str = "HL", conv: Convention = DEFAULT):
         phi_foot = _angle(G - P) - conv.lever
         return K, P, E, G, phi_foot, P + g["f"] * _e(phi_foot) - np.array([0.0, -depth])
 
-    x = np.array([phi_f, phi_t])
-    for _ in range(60 if conv.lower == "crossed" else 0):  # the foot under the hip through the lower chain
-        miss = lower_chain(*x)[-1]  # (2 × 2 Newton, FD Jacobian, steps ≤ 0.1 rad: the branch must not jump)
-        if np.abs(miss).max() < 1e-10:
-            break
-        try:
-            J = np.stack([(lower_chain(*(x + d))[-1] - miss) / 1e-7 for d in np.eye(2) * 1e-7], axis=1)
-            step = np.linalg.solve(J, miss)
-            x_new = x - step * min(1.0, 0.1 / np.abs(step).max())
-            lower_chain(*x_new)
-        except (InfeasibleDesignError, np.linalg.LinAlgError):
-            break  # the chain cannot close on the way: leave it to the stance solve
-        x = x_new
-    phi_f, phi_t = x
+    if conv.lower == "crossed":
+        phi_f, phi_t = _foot_under_hip(lambda x: lower_chain(*x)[-1], np.array([phi_f, phi_t]))
     K, P, E, G, phi_foot, _ = lower_chain(phi_f, phi_t)
     phi_lc = _angle(G - E)
     T = g["a2"] * _e(conv.xi_angle(g["xi"]))
@@ -366,8 +369,6 @@ def _guesser(conv: Convention):
 
     return initial_guess
 
-
-initial_guess = _guesser(DEFAULT)
 
 
 def _guider(conv: Convention):
@@ -399,8 +400,6 @@ def _guider(conv: Convention):
     return guides
 
 
-guides = _guider(DEFAULT)
-
 
 def assembly_modes(topo, body_p, site_p) -> dict[str, float]:
     """Branch sign of each hind-leg loop from the world positions of its points (the Robot hook).
@@ -425,18 +424,17 @@ def assembly_modes(topo, body_p, site_p) -> dict[str, float]:
 @cache  # one Robot per convention (jit caches key on the Robot): at most 144 of them
 def variant(conv: Convention = DEFAULT) -> Robot:
     """Dog V3 under convention `conv`; the same parameters and presets, read that way."""
-    default = conv == DEFAULT
-    what = "" if default else f" (convention {conv.name.partition(':')[2]})"
+    what = "" if conv == DEFAULT else f" (convention {conv.name.partition(':')[2]})"
     return Robot(
         conv.name,
         "Dog V3: two-link front legs, three-segment hind legs with an upper five-bar and a lower four-bar" + what,
-        TOPOLOGY if default else _topology(conv.name),
+        _topology(conv.name),
         PARAMETERS,
-        build if default else _builder(conv),
-        initial_guess if default else _guesser(conv),
+        _builder(conv),
+        _guesser(conv),
         NOMINAL_HEIGHT,
         presets=PRESETS,
-        guides=guides if default else _guider(conv),
+        guides=_guider(conv),
         assembly_modes=assembly_modes,
     )
 
