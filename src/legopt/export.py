@@ -11,12 +11,18 @@ import numpy as np
 
 from .designs.base import Robot
 from .model.mjcf import to_mjcf
+from .sim import terrain
 from .sim.initial_state import solve_initial_state
 
 
-def export_design(robot: Robot, p) -> str:
-    """MJCF of design p with keyframe `home` at its solved standing state (and its guides, if any)."""
+def export_design(robot: Robot, p, slope: float = 0.0, cross_slope: float = 0.0) -> str:
+    """MJCF of design p with keyframe `home` at its solved standing state (and its guides, if any), on
+    the flat ground or on a plane of the given slope and cross slope (degrees: sim/terrain.py), the
+    standing state turned onto it."""
     p = np.asarray(p, dtype=float)
     report = solve_initial_state(robot, p)
     guides = robot.guides(p) if robot.guides is not None else ()
-    return to_mjcf(robot.topology, robot.build(p), home_qpos=report.q0, guides=guides)
+    if slope == 0.0 and cross_slope == 0.0:
+        return to_mjcf(robot.topology, robot.build(p), home_qpos=report.q0, guides=guides)
+    return to_mjcf(robot.topology, robot.build(p), home_qpos=terrain.to_world(report.q0, slope, cross_slope),
+                   guides=guides, ground_quat=terrain.quaternion(slope, cross_slope))

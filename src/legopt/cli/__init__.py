@@ -120,8 +120,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", default=None, help="the robot file to write (default robots/<model name>.toml)")
     p.add_argument("--name", default=None, help="the robot's name (default: the file's stem)")
     p.add_argument("--force", action="store_true", help="replace --out if it exists")
-    p = command("export", c.export, show.export, "write the MJCF of a design (keyframe 'home' = solved stance)")
+    p = command("export", c.export, show.export, "write the MJCF of a design (keyframe 'home' = solved stance), "
+                                                 "on the ground of --task (a slope: its plane turned)")
     p.add_argument("--out", required=True, help="output .xml file")
+    one_task(p)
     p = command("simulate", c.simulate, show.simulate, "run one task under the whole-body controller")
     one_task(p)
     control(p)

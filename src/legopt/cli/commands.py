@@ -149,10 +149,12 @@ def export(args, outputs: Outputs) -> dict:
     from ..files import write_text
 
     out = outputs.file(args.out, "--out")
+    spec = _one_task(args, get_robot(args.robot))
     design = _design(args, _tasks(args))
-    xml = export_design(design.robot, design.p)
+    xml = export_design(design.robot, design.p, spec.slope, spec.cross_slope)
     write_text(out, xml)
-    return {"robot": design.robot.name, "out": str(out), "bytes": len(xml), "params": design.params}
+    return {"robot": design.robot.name, "out": str(out), "bytes": len(xml), "params": design.params,
+            "task": spec.name, "slope_deg": spec.slope, "cross_slope_deg": spec.cross_slope}
 
 
 def simulate(args, outputs: Outputs) -> dict:

@@ -50,7 +50,10 @@ def robot(d: dict):
 
 
 def export(d: dict):
-    print(f"wrote {d['out']} ({d['bytes']} bytes)")
+    ground = ""
+    if d["slope_deg"] or d["cross_slope_deg"]:
+        ground = f", on the ground of {d['task']}: slope {d['slope_deg']:g}°, cross slope {d['cross_slope_deg']:g}°"
+    print(f"wrote {d['out']} ({d['bytes']} bytes){ground}")
 
 
 def _unit(m) -> str:

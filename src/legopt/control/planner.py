@@ -95,6 +95,7 @@ class Reference(NamedTuple):
     raibert_gain: jax.Array   # s (GaitConfig)
     bounce: jax.Array         # 1.0: the base follows a ballistic height profile (a gait with flight)
     wbc_scale: jax.Array      # (4,) factors on WBCConfig's w_base_lin, w_base_ang, w_swing, w_torque
+    gravity: jax.Array        # (3,) g in the task's ground frame, m/s² ((0, 0, −9.81) on the flat: sim/terrain.py)
 
 
 def stance_time(spec: Reference):
@@ -220,7 +221,7 @@ def bounce_profile(t, spec: Reference, cfg: GaitConfig):
     decelerates and turns round at the constant z̈ = g T_f / T_s (the impulse balances the weight's).
     The offset is faded in with the velocity ramp, so it starts from rest after the settle.
     """
-    g = 9.81
+    g = -spec.gravity[2]  # along the ground's normal
     T = spec.stride_period
     Ts, Tf = stance_time(spec), swing_time(spec)
     v0, a_s = 0.5 * g * Tf, g * Tf / Ts
@@ -273,6 +274,12 @@ def base_reference(t, spec: Reference, cfg: GaitConfig, base0) -> BaseTarget:
     vx, vy = hx * Sv, hy * Sv
     ax, ay = hx * dSv / T - W * Sv * vy, hy * dSv / T + W * Sv * vx  # d/dt (R(ψ) v S), ψ' = W S
 
+    # on a slope the base leans uphill of its feet over the settle (`plumb`), four feet down
+    Sl, dSl, ddSl, _ = _smootherstep(t / cfg.settle_time)
+    lx, ly = -plumb(spec)
+    x, vx, ax = x + lx * Sl, vx + lx * dSl / cfg.settle_time, ax + lx * ddSl / cfg.settle_time ** 2
+    y, vy, ay = y + ly * Sl, vy + ly * dSl / cfg.settle_time, ay + ly * ddSl / cfg.settle_time ** 2
+
     zero = 0.0 * x
     pos = jnp.stack([x, y, z])
     vel = jnp.stack([vx, vy, vz])
@@ -283,19 +290,30 @@ def base_reference(t, spec: Reference, cfg: GaitConfig, base0) -> BaseTarget:
 
 # ------------------------------------------------------------------- feet, footholds
 
+def plumb(spec: Reference):
+    """(2,) where the plumb line from the base's reference height meets the ground, from the point
+    below it along the normal: height × the ground-frame gravity's tangential / normal part (zero on
+    the flat). A diagonal pair of point feet holds no moment about its support line, so on a slope
+    the stance must straddle the plumb line, not the normal: the footholds shift downhill by this and
+    the base reference uphill (measured: a 10° cross-slope trot of Dog V2 diverged at 1.6 s with the
+    footholds on the normal, and swayed 0.33 m downhill with the footholds alone shifted). A stand
+    keeps its feet and holds the moment on four: it does not lean (its base stays put)."""
+    return spec.stepping * spec.height * spec.gravity[:2] / -spec.gravity[2]
+
+
 def raibert_foothold(hip_pos_world, base_vel, vel_ref, time_to_touchdown, ground_z,
                      spec: Reference):
     """Raibert heuristic footholds (4, 3).
 
     x, y = hip predicted at touchdown (hip + v_ref * time_to_touchdown)
            + T_stance/2 * v_ref + k (v - v_ref);   z = ground_z.
-    The feed-forward term centres the stance under the hip; the feedback term steps
-    in the direction of excess velocity to brake it.
+    The feed-forward term centres the stance under the hip (along gravity, `plumb`); the
+    feedback term steps in the direction of excess velocity to brake it.
     hip_pos_world (4,3), base_vel (3,), vel_ref (3,), time_to_touchdown (4,),
     ground_z (4,).
     """
     v, v_ref = base_vel[:2], vel_ref[:2]
-    xy = (hip_pos_world[:, :2] + v_ref * time_to_touchdown[:, None]
+    xy = (hip_pos_world[:, :2] + plumb(spec) + v_ref * time_to_touchdown[:, None]
           + 0.5 * stance_time(spec) * v_ref + spec.raibert_gain * (v - v_ref))
     return jnp.concatenate([xy, ground_z[:, None]], axis=1)
 

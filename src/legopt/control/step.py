@@ -47,7 +47,7 @@ def controller(problem, geom: Geometry, ref: pl.Reference, base0) -> Controller:
 
 def control_step(c: Controller, q, u, t, ps: pl.PlannerState):
     """Planner then WBC at the measured state (q, u), time t: (dynamics, targets, WBC output, planner state)."""
-    D = dyn.dynamics(c.topo, c.geom, q, u)
+    D = dyn.dynamics(c.topo, c.geom, q, u, c.ref.gravity)
     R = sp.quat_to_rot(q[3:7])
     hips = q[:3] + c.hips @ R.T
     ps, tg = pl.plan(c, ps, t, u[:3], hips, D.feet_pos)

@@ -184,21 +184,31 @@ def spatial_inertias(geom: Geometry):
     return sp.spatial_inertia(geom.mass, geom.com, geom.inertia)
 
 
-def _gravity(kin: Kinematics):
+def _up(gravity):
+    """−g, the fictitious acceleration of Featherstone's trick: (0, 0, g) on the flat, else −`gravity`
+    (a task's ground frame turns it: sim/terrain.py)."""
+    return jnp.array([0.0, 0.0, GRAVITY]) if gravity is None else -jnp.asarray(gravity)
+
+
+def _gravity(kin: Kinematics, gravity=None):
     """Gravity as a fictitious upward acceleration (Featherstone's trick), in each body's frame, (nb, 6)."""
-    up = jnp.einsum("kji,j->ki", kin.R, jnp.array([0.0, 0.0, GRAVITY]))
+    up = jnp.einsum("kji,j->ki", kin.R, _up(gravity))
     return jnp.concatenate([jnp.zeros_like(up), up], 1)
 
 
-def rnea(topo: Topology, geom: Geometry, q, u, udot, gravity: bool = True, kin: Kinematics | None = None):
-    """Inverse dynamics M(q)u̇ + h(q,u) (gravity optional) by the recursive Newton–Euler algorithm."""
+def rnea(topo: Topology, geom: Geometry, q, u, udot, gravity=True, kin: Kinematics | None = None):
+    """Inverse dynamics M(q)u̇ + h(q,u) by the recursive Newton–Euler algorithm; gravity: True (down),
+    False (none) or the vector g (3,)."""
     kin = kinematics(topo, geom, q, u) if kin is None else kin
     lv = _levels(topo)
     s, _ = _hinge_constants(topo)
     I = spatial_inertias(geom)
     R0 = kin.R[0]
     S0 = kin.J[0, :, :6]
-    g = jnp.concatenate([jnp.zeros(3), R0.T @ jnp.array([0.0, 0.0, GRAVITY])]) if gravity else jnp.zeros(6)
+    if gravity is False:
+        g = jnp.zeros(6)
+    else:
+        g = jnp.concatenate([jnp.zeros(3), R0.T @ _up(None if gravity is True else gravity)])
     qdd = jnp.concatenate([jnp.zeros(1), udot[6:]])
     a = [(kin.a_bias[0] + S0 @ udot[:6] + g)[None]]
     for bodies, parents, par in zip(lv.bodies, lv.parents, lv.parent_slot):
@@ -220,12 +230,13 @@ def rnea(topo: Topology, geom: Geometry, q, u, udot, gravity: bool = True, kin: 
     return out
 
 
-def bias_forces(topo: Topology, geom: Geometry, q, u, kin: Kinematics | None = None):
-    """h(q, u): Coriolis, centrifugal and gravity forces (MuJoCo's qfrc_bias), Σ_i J_iᵀ f_i."""
+def bias_forces(topo: Topology, geom: Geometry, q, u, kin: Kinematics | None = None, gravity=None):
+    """h(q, u): Coriolis, centrifugal and gravity forces (MuJoCo's qfrc_bias), Σ_i J_iᵀ f_i; gravity
+    the vector g (None: (0, 0, −9.81))."""
     kin = kinematics(topo, geom, q, u) if kin is None else kin
     I = spatial_inertias(geom)
     Iv = jnp.einsum("kij,kj->ki", I, kin.v)
-    f = jnp.einsum("kij,kj->ki", I, kin.a_bias + _gravity(kin)) + sp.cross_force(kin.v, Iv)
+    f = jnp.einsum("kij,kj->ki", I, kin.a_bias + _gravity(kin, gravity)) + sp.cross_force(kin.v, Iv)
     return _expand(topo, jnp.einsum("kin,ki->kn", kin.J, f), (_branch_columns(topo),))
 
 
@@ -277,11 +288,13 @@ class Dynamics(NamedTuple):
     Jdu_feet: jnp.ndarray  # (4, 3)
 
 
-def dynamics(topo: Topology, geom: Geometry, q, u) -> Dynamics:
+def dynamics(topo: Topology, geom: Geometry, q, u, gravity=None) -> Dynamics:
+    """The controller's dynamics at (q, u) under gravity g (None: (0, 0, −9.81); a task's ground frame
+    turns it, sim/terrain.py)."""
     kin = kinematics(topo, geom, q, u)
     J = site_jacobians(topo, geom, kin, topo.feet)
     M = mass_matrix(topo, geom, q, kin)  # (traced in this order: a robot without drives compiles as before)
-    h = bias_forces(topo, geom, q, u, kin)
+    h = bias_forces(topo, geom, q, u, kin, gravity)
     if geom.drive is not None:
         h = h - passive_forces(topo, geom, q, u)
     return Dynamics(

@@ -29,7 +29,10 @@ def _f(x) -> str:
     return " ".join(f"{float(v):.17g}" for v in np.atleast_1d(np.asarray(x, dtype=float)))
 
 
-def to_mjcf(topo: Topology, geom: Geometry, home_qpos=None, timestep: float = TIMESTEP, guides=()) -> str:
+def to_mjcf(topo: Topology, geom: Geometry, home_qpos=None, timestep: float = TIMESTEP, guides=(),
+            ground_quat=None) -> str:
+    """The MJCF of the tree; ground_quat (w, x, y, z): the ground plane turned so (a slope: sim/terrain.py;
+    home_qpos is then already the world's)."""
     r = np.asarray(joint_positions(geom))
     sites = np.asarray(site_positions_local(geom))
     mass, com, inertia = (np.asarray(a) for a in (geom.mass, geom.com, geom.inertia))
@@ -94,6 +97,7 @@ def to_mjcf(topo: Topology, geom: Geometry, home_qpos=None, timestep: float = TI
         f'ctrlrange="{_f([-limit, limit])}" ctrllimited="true"/>'
         for d, limit in zip(topo.actuated_dofs, topo.torque_limits)
     )
+    turn = "" if ground_quat is None else f' quat="{_f(ground_quat)}"'
     key = ""
     if home_qpos is not None:
         key = f'  <keyframe>\n    <key name="home" qpos="{_f(home_qpos)}" qvel="{_f(np.zeros(topo.nv))}"/>\n  </keyframe>\n'
@@ -105,7 +109,7 @@ def to_mjcf(topo: Topology, geom: Geometry, home_qpos=None, timestep: float = TI
   </default>
   <worldbody>
     <light pos="0 0 3" dir="0 0 -1"/>
-    <geom name="ground" type="plane" size="0 0 0.05" contype="1" conaffinity="1" condim="3" friction="{FRICTION} 0.005 0.0001" rgba="0.8 0.85 0.8 1"/>
+    <geom name="ground" type="plane" size="0 0 0.05"{turn} contype="1" conaffinity="1" condim="3" friction="{FRICTION} 0.005 0.0001" rgba="0.8 0.85 0.8 1"/>
 {worldbody}
   </worldbody>
 {tendons}  <equality>

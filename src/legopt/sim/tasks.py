@@ -2,7 +2,8 @@
 
 A task is a gait (sim/gaits.py), a base height, a forward speed (and optionally a lateral speed
 and a yaw rate), a duration and a weight in the objective, plus optional gait numbers of its own
-(stride period, duty factor, swing height). Every task runs on steps of h = 8.3 ms (paper §V-A),
+(stride period, duty factor, swing height) and the ground it runs on (flat, or a slope along and
+across its heading: sim/terrain.py). Every task runs on steps of h = 8.3 ms (paper §V-A),
 N = 508 of them (4.2164 s) unless it says otherwise; `reference` turns tasks into what the
 planner tracks. Table I lives here; other task sets are TOML files (`load`, tasks/gaits.toml).
 
@@ -27,7 +28,7 @@ import numpy as np
 from ..control.planner import GaitConfig, Reference, contact_schedule
 from ..errors import ConfigError
 from ..files import read_toml
-from . import gaits
+from . import gaits, terrain
 
 H = 0.0083  # control and integration step h, s
 N = 508  # steps per task (4.2164 s)
@@ -54,6 +55,8 @@ class Task:
     stride_period: float | None = None  # the task's own gait numbers (None: the gait's, at the robot's scale)
     duty_factor: float | None = None
     swing_height: float | None = None
+    slope: float = 0.0  # degrees: the ground rises along the heading (sim/terrain.py; negative: downhill)
+    cross_slope: float = 0.0  # degrees: the ground rises to the base's left
 
     def __post_init__(self):
         where = f"task {self.name}"
@@ -61,8 +64,9 @@ class Task:
             raise ConfigError(f"a task needs a name (a non-empty string), got {self.name!r}")
         if self.gait not in gaits.GAITS:
             raise ConfigError(f"{where}: unknown gait {self.gait!r}; valid: {', '.join(GAITS)}")
-        for key in ("speed", "weight", "lateral_speed", "yaw_rate"):
+        for key in ("speed", "weight", "lateral_speed", "yaw_rate", "slope", "cross_slope"):
             _finite(where, key, getattr(self, key))
+        terrain.check(where, self.slope, self.cross_slope)
         for key in ("height", "duration", "stride_period", "swing_height"):
             if getattr(self, key) is not None:
                 _finite(where, key, getattr(self, key), positive=True)
@@ -190,7 +194,7 @@ def reference(items, robot=None, gait: GaitConfig | None = None) -> Reference:
         stance = REFERENCE_HEIGHT if robot is None else robot.nominal_height
         rows.append(dict(height=stance if t.height is None else t.height, velocity=t.speed, stepping=float(t.stepping),
                          lateral=t.lateral_speed, yaw_rate=t.yaw_rate, bounce=float(gaits.gait(t.gait).flight),
-                         wbc_scale=(1.0,) * 4, **n))
+                         wbc_scale=(1.0,) * 4, gravity=tuple(terrain.gravity(t.slope, t.cross_slope)), **n))
     arr = lambda k: jnp.asarray(rows[0][k] if single else [r[k] for r in rows], dtype=float)  # noqa: E731
     return Reference(**{k: arr(k) for k in Reference._fields})
 

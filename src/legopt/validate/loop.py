@@ -5,7 +5,8 @@ integration), the paper's ODE check (§VI) with today's simulator.
 Loop (zero-order hold at the controller's rate h = 8.3 ms):
 
     for k = 0, 1, …:   t_k = k·h
-        read MuJoCo's qpos, qvel (they are exactly our q, u: free joint first, hinges in tree order)
+        read MuJoCo's qpos, qvel (they are exactly our q, u: free joint first, hinges in tree order;
+            on a slope mapped into the ground's frame, where our simulator runs: sim/terrain.py)
         τ_k, planner state ← `control.step.control_step`, the step of our simulator, at (q, u, t_k)
         d.ctrl ← clip(τ_k, ±torque limit, or the motors' torque–speed lines at qvel);  mj_step n_k times
         (a drive's Coulomb friction as qfrc_applied before each substep)
@@ -58,6 +59,7 @@ from ..files import atomic, strict
 from ..model import loops
 from ..model.drive import FRICTION_SPEED
 from ..model.dynamics import torque_bounds
+from ..sim import terrain
 from ..sim.evaluate import context
 from ..sim.problem import Problem
 from ..sim.record import Record
@@ -167,7 +169,9 @@ def validate(problem: Problem, p, task=0, settings: Settings = Settings(), pertu
     robot = problem.robot
     p = np.asarray(p, dtype=float)
     topo = robot.topology
-    m = load_model(export_design(robot, p), s.dt, s.integrator, s.tuning)
+    ground = (spec.slope, spec.cross_slope)  # the world's plane; the controller runs in its frame (sim/terrain.py)
+    R = terrain.rotation(*ground)
+    m = load_model(export_design(robot, p, *ground), s.dt, s.integrator, s.tuning)
     d = mujoco.MjData(m)
     mujoco.mj_resetDataKeyframe(m, d, mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_KEY, "home"))
     if qvel_offset is not None:
@@ -183,8 +187,8 @@ def validate(problem: Problem, p, task=0, settings: Settings = Settings(), pertu
 
     pj = jnp.asarray(p)
     ref = jax.tree_util.tree_map(lambda a: a[0], problem.reference(pj))
-    ctrl = controller(problem, robot.build(pj), ref, jnp.asarray(d.qpos[:3].copy()))
-    ps = pl.planner_init(jnp.asarray(d.site_xpos[foot_site].copy()))
+    ctrl = controller(problem, robot.build(pj), ref, jnp.asarray(terrain.to_ground(d.qpos, d.qvel, *ground)[0][:3]))
+    ps = pl.planner_init(jnp.asarray(d.site_xpos[foot_site] @ R))
     warn0 = warnings(d)
     drv, dofs = ctrl.geom.drive, np.asarray(topo.actuated_dofs)
     coulomb = None if drv is None or not np.any(np.asarray(drv.friction)) else np.asarray(drv.friction)
@@ -198,8 +202,8 @@ def validate(problem: Problem, p, task=0, settings: Settings = Settings(), pertu
             perturb(m, d, t)
             mujoco.mj_kinematics(m, d)
         # the sample: state, feet and loop gaps now (site_xpos is current: see the end of the loop)
-        q, u = d.qpos.copy(), d.qvel.copy()
-        feet_now = d.site_xpos[foot_site].copy()
+        q, u = terrain.to_ground(d.qpos, d.qvel, *ground)
+        feet_now = d.site_xpos[foot_site] @ R
         gap = np.linalg.norm(d.site_xpos[cs[:, 0]] - d.site_xpos[cs[:, 1]], axis=1).max() if len(cs) else 0.0
         if not (np.isfinite(q).all() and np.isfinite(u).all()):
             fell, fall_time, cause = True, t, f"MuJoCo state became non-finite at t = {t:.3f} s"
@@ -221,7 +225,7 @@ def validate(problem: Problem, p, task=0, settings: Settings = Settings(), pertu
             if coulomb is not None:  # the drives' Coulomb friction, the law of our dynamics (model/drive.py)
                 d.qfrc_applied[dofs] = -coulomb * np.tanh(d.qvel[dofs] / FRICTION_SPEED)
             mujoco.mj_step(m, d)
-            grf += foot_forces(m, d, foot_index) / n  # the force of each substep (efc of its start)
+            grf += foot_forces(m, d, foot_index) @ R / n  # the force of each substep (efc of its start)
         mujoco.mj_kinematics(m, d)  # site_xpos of the new state (mj_step leaves the pre-step ones)
         rows.append(Record(t=t, time_engine=d.time - n * s.dt, q=q, u=u, tau=applied, tau_cmd=tau, grf=grf,
                           feet_pos=feet_now, loop_residual=gap, **diag))
