@@ -206,6 +206,10 @@ def build_parser() -> argparse.ArgumentParser:
     g.add_argument("--duration", type=_positive, default=None, help="simulated seconds, instead of --steps")
     p.add_argument("--dt", type=_positive, default=0.002, help="MuJoCo time step, s (default 0.002, implicitfast)")
     p.add_argument("--save", default=None, help="per-step traces (npz); with --task all one file per task")
+    p.add_argument("--scenarios", default=None, metavar="standard|NAME,…",
+                   help="also run each task under disturbances and model mismatch (pushes, payloads, friction, "
+                        "the trunk's mass, control delay: validate/scenarios.py): the standard twenty or those named; "
+                        "states falls and the metrics' spread")
     p.add_argument("--stride-plot", nargs="+", default=None, metavar="DESIGN_FILE",
                    help="design files (a run's design.json too): metric integrands over one NOMINAL TROT stride")
     p.add_argument("--out", default=None, help="PNG of the stride plot (a CSV is written beside it)")

@@ -524,6 +524,7 @@ def _design_file_label(path: str) -> str:
 
 
 def validate(args, outputs: Outputs) -> dict:
+    from ..validate import scenarios as robustness
     from ..validate.loop import Settings, save_npz
     from ..validate.loop import validate as run
 
@@ -539,6 +540,9 @@ def validate(args, outputs: Outputs) -> dict:
     design, pb, warnings = _problem(args, specs, steps or tk.horizon(specs))
     names, steps = pb.names, pb.steps
     out = {"robot": design.robot.name, "params": design.params, "steps": steps, "tasks": {}, "warnings": warnings}
+    worlds = _scenarios(args)
+    if worlds:
+        out.update(scenarios={}, robustness={})
     for spec in specs:
         task = spec.name
         args.progress(f"MuJoCo: {design.robot.name}, {task}, {steps} steps")
@@ -547,8 +551,24 @@ def validate(args, outputs: Outputs) -> dict:
         out["tasks"][task] = r.to_dict()
         if save:
             save_npz(r, save if len(names) == 1 else save.with_name(f"{save.stem}_{task}{save.suffix or '.npz'}"))
+        if worlds:  # the nominal world is the run above; the others disturb it (validate/scenarios.py)
+            res = {"nominal": out["tasks"][task]}
+            for w in worlds:
+                res[w.name] = run(pb, design.p, task, settings, scenario=w).to_dict()
+                args.progress(f"  {w.name}: {'fell: ' + res[w.name]['cause'] if res[w.name]['fell'] else 'no fall'}")
+            out["scenarios"][task], out["robustness"][task] = res, robustness.summary(res)
+    # (the status is the nominal world's: a scenario's fall is a finding of the robustness check, not a failure)
     fell = [f"{task} fell at t = {r['fall_time']:.3f} s: {r['cause']}" for task, r in out["tasks"].items() if r["fell"]]
     return {**out, "status": "fell" if fell else "tracked", "status_reason": "; ".join(fell)}
+
+
+def _scenarios(args):
+    """validate's --scenarios: those of the standard set named (or all), less the nominal world."""
+    from ..validate import scenarios as robustness
+
+    if not getattr(args, "scenarios", None):
+        return ()
+    return tuple(w for w in robustness.scenarios(args.scenarios) if w.name != "nominal")
 
 
 def _steps(args) -> int | None:

@@ -165,6 +165,18 @@ def validate(d: dict):
               f"{_num(tk.get('stride_speed_error_max_m_s'), '.3f'):>7s} {_num(tk.get('roll_pitch_max_deg'), '6.2f'):>6s} "
               f"{_num(None if loop is None else loop * 1e3, '8.3f'):>8s}  "
               f"{'FELL at %.2f s: %s' % (r['fall_time'], r['cause']) if r['fell'] else 'ok'}")
+    for task, runs in d.get("scenarios", {}).items():
+        s = d["robustness"][task]
+        print(f"{task} under {s['scenarios']} scenarios: {s['falls']} fell"
+              + (f" ({', '.join(s['fell'])})" if s["fell"] else ""))
+        for k in ("smav", "pzr"):
+            if k in s:
+                spread = f" (spread {s[k]['spread']:.0%} of the nominal world's)" if "spread" in s[k] else ""
+                print(f"  {mt.metric(k).label} {s[k]['min']:.4g} … {s[k]['max']:.4g}{spread} over those that stood")
+        for name, r in runs.items():
+            m = r["metrics"]
+            print(f"  {name:22s} {_cells(m, shown)}  "
+                  f"{'FELL at %.2f s: %s' % (r['fall_time'], r['cause']) if r['fell'] else 'ok'}")
 
 
 def report(d: dict):

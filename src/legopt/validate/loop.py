@@ -59,11 +59,14 @@ from ..files import atomic, strict
 from ..model import loops
 from ..model.drive import FRICTION_SPEED
 from ..model.dynamics import torque_bounds
+from ..model.tree import total_mass
 from ..sim import terrain
 from ..sim.evaluate import context
 from ..sim.problem import Problem
 from ..sim.record import Record
 from ..sim.tracking import FALL_HEIGHT_M, FALL_ROLL_PITCH_DEG, SETTLE_CHECK, roll_pitch_deg, tracking
+from . import scenarios as sc
+from .scenarios import Scenario
 from .model import ModelTuning, ValidationError, actuator_map, connect_sites, foot_forces, foot_geoms, load_model, warnings
 
 
@@ -152,12 +155,14 @@ def _substeps(k: int, dt: float, h: float) -> int:
 
 
 def validate(problem: Problem, p, task=0, settings: Settings = Settings(), perturb: Callable | None = None,
-             qvel_offset=None) -> ValidationResult:
+             qvel_offset=None, scenario: Scenario | None = None) -> ValidationResult:
     """Run design p on task `task` (a name or an index) of `problem` in MuJoCo under our planner + WBC,
     over the problem's horizon; metrics, tracking, traces.
 
     perturb(model, data, t): called before each control step (e.g. to set d.xfrc_applied).
     qvel_offset: added to the home keyframe's qvel (an initial kick).
+    scenario: a disturbance or model mismatch of MuJoCo's world (validate/scenarios.py; the controller
+    keeps the nominal one): a push, a payload, the friction, the trunk's mass, a control delay.
     A fall (see FallCriteria) stops the run; the result says when and why, with the metrics
     and figures of the steps completed. Infeasible designs raise InfeasibleDesignError.
     """
@@ -173,6 +178,13 @@ def validate(problem: Problem, p, task=0, settings: Settings = Settings(), pertu
     R = terrain.rotation(*ground)
     m = load_model(export_design(robot, p, *ground), s.dt, s.integrator, s.tuning)
     d = mujoco.MjData(m)
+    if scenario is not None:
+        sc.apply(m, d, scenario, robot, p)
+        if scenario.push is not None:
+            if perturb is not None:
+                raise ValidationError(f"scenario {scenario.name} pushes the base: give no perturb beside it")
+            perturb = sc.Push(scenario, float(total_mass(robot.build(jnp.asarray(p)))), h, *ground)
+    lag = 0 if scenario is None else scenario.latency
     mujoco.mj_resetDataKeyframe(m, d, mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_KEY, "home"))
     if qvel_offset is not None:
         d.qvel[:] += np.asarray(qvel_offset, dtype=float)
@@ -195,6 +207,7 @@ def validate(problem: Problem, p, task=0, settings: Settings = Settings(), pertu
     bounds = jax.jit(partial(torque_bounds, topo, ctrl.geom))  # one compiled call a step, not a dozen eager ops
 
     rows: list[Record] = []
+    delayed: list[np.ndarray] = []
     fell, fall_time, cause = False, None, None
     for k in range(steps):
         t = k * h
@@ -214,6 +227,10 @@ def validate(problem: Problem, p, task=0, settings: Settings = Settings(), pertu
         if why:
             fell, fall_time, cause = True, t, why
             break
+        cmd = tau  # what the controller commands now (recorded as tau_cmd)
+        if lag:  # a control delay: the torque of the state `lag` steps ago (the first one until then)
+            delayed.append(tau)
+            tau = delayed[max(0, len(delayed) - 1 - lag)]
         if drv is None:
             applied = np.clip(tau, -tau_lim, tau_lim)
         else:  # the torque–speed lines at MuJoCo's speeds, as in the WBC's QP
@@ -227,7 +244,7 @@ def validate(problem: Problem, p, task=0, settings: Settings = Settings(), pertu
             mujoco.mj_step(m, d)
             grf += foot_forces(m, d, foot_index) @ R / n  # the force of each substep (efc of its start)
         mujoco.mj_kinematics(m, d)  # site_xpos of the new state (mj_step leaves the pre-step ones)
-        rows.append(Record(t=t, time_engine=d.time - n * s.dt, q=q, u=u, tau=applied, tau_cmd=tau, grf=grf,
+        rows.append(Record(t=t, time_engine=d.time - n * s.dt, q=q, u=u, tau=applied, tau_cmd=cmd, grf=grf,
                           feet_pos=feet_now, loop_residual=gap, **diag))
         new = warnings(d) - warn0
         if new.any():

@@ -1,0 +1,72 @@
+"""Table II's optima under the standard twenty MuJoCo scenarios (issue 32): pushes, payloads, friction,
+the trunk's mass, control delay (validate/scenarios.py), on Table I's four tasks, beside the stock
+Dog V2 and the default Dog V3.
+
+    python scripts/robustness.py [--out docs/results/robustness]
+
+One `legopt validate --task all --scenarios standard --json` per design (NAME.json, skipped when it
+exists); robustness.md is the table of docs/results.md: falls out of 80 (4 tasks × 20 worlds), which
+scenarios fell, and the spread of each metric over the worlds that stood (Table I's weights).
+"""
+
+import argparse
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+RUNS = ROOT / "docs/results/runs"
+DESIGNS = {  # name → (its file's stem, robot, design)
+    "Dog V2 (stock)": ("dog-v2", "dog-v2", None),
+    "Dog V3 (default)": ("dog-v3", "dog-v3", None),
+    **{run: (run, "dog-v2-femur" if run.startswith("V2-femur") else "dog-v3", str(RUNS / run / "design.json"))
+       for run in ("V2-femur-SMAV", "V2-femur-PZR", "V3-SMAV", "V3-SMAV+", "V3-PQ", "V3-PQ+", "V3-PZR", "V3-PZR+")},
+}
+WEIGHTS = {"stand": 0.17, "crouched-trot": 0.07, "nominal-trot": 0.50, "power-trot": 0.26}
+
+
+def run(name, stem, robot, design, out: Path) -> dict:
+    f = out / f"{stem}.json"
+    if not f.exists():
+        cmd = [sys.executable, "-m", "legopt.cli", "validate", "--robot", robot, "--task", "all",
+               "--scenarios", "standard", "--json", *(["--design", design] if design else [])]
+        res = subprocess.run(cmd, capture_output=True, text=True)
+        if res.returncode not in (0, 3):
+            raise SystemExit(f"{name}: {res.stderr.strip()}")
+        f.write_text(res.stdout)
+        print(f"{name}: wrote {f}", flush=True)
+    return json.loads(f.read_text())
+
+
+def row(name, d) -> str:
+    falls = sum(r["falls"] for r in d["robustness"].values())
+    total = sum(r["scenarios"] for r in d["robustness"].values())
+    which = sorted({f"{s} ({t.split('-')[0]})" for t, r in d["robustness"].items() for s in r["fell"]})
+    cells = []
+    for k in ("smav", "pzr"):  # the weighted figure's range over the worlds in which all four tasks stood
+        worlds = [w for w in next(iter(d["scenarios"].values()))
+                  if all(not d["scenarios"][t][w]["fell"] for t in d["scenarios"])]
+        vals = [sum(WEIGHTS[t] * d["scenarios"][t][w]["metrics"][k] for t in d["scenarios"]) for w in worlds]
+        nominal = vals[worlds.index("nominal")] if "nominal" in worlds else None
+        cells.append(f"{min(vals):.4g} … {max(vals):.4g}" + (f" ({(max(vals) - min(vals)) / nominal:.0%})"
+                                                            if nominal else "") if vals else "–")
+    return f"| {name} | {falls} / {total} | {', '.join(which) or '–'} | {cells[0]} | {cells[1]} |"
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--out", default=str(ROOT / "docs/results/robustness"))
+    args = ap.parse_args()
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    lines = ["| design | falls | fell (task) | weighted SMAV [N²m²] where all four stood (spread) | weighted PZR [W] |",
+             "|---|---|---|---|---|"]
+    for name, (stem, robot, design) in DESIGNS.items():
+        lines.append(row(name, run(name, stem, robot, design, out)))
+        (out / "robustness.md").write_text("\n".join(lines) + "\n")
+    print((out / "robustness.md").read_text())
+
+
+if __name__ == "__main__":
+    main()
