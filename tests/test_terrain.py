@@ -141,6 +141,8 @@ def test_dog_v2_on_slopes_in_our_simulator(dog_v2_slopes):
             f = r["tracking"]
             assert f["stride_speed_error_max_m_s"] <= f["stride_speed_tolerance_m_s"], (name, f)
     assert res["tasks"]["uphill-trot"]["metrics"]["pzr"] > 1.3 * res["tasks"]["downhill-trot"]["metrics"]["pzr"]
+    # the positive work up a slope pays at least for the lift (from rest): CoT ≥ sin θ
+    assert res["tasks"]["uphill-trot"]["metrics"]["cost_of_transport"] >= np.sin(np.radians(10.0))
 
 
 def test_slopes_through_the_command_line_in_both_engines(dog_v2_slopes, tmp_path, capsys):
@@ -166,6 +168,7 @@ def test_slopes_through_the_command_line_in_both_engines(dog_v2_slopes, tmp_path
         assert not r["fell"] and r["simulated"] == pytest.approx(508 * tk.H), (name, r["cause"])
         assert r["tracking"]["height_error_max_m"] < 3e-3 and r["tracking"]["roll_pitch_max_deg"] < 1.0, name
         assert r["metrics"]["smav"] == pytest.approx(ours[name]["metrics"]["smav"], rel=0.2), name
+    assert d["tasks"]["uphill-trot"]["metrics"]["cost_of_transport"] >= np.sin(np.radians(10.0))
 
 
 @pytest.mark.slow
