@@ -49,8 +49,11 @@ def _look(page: Path) -> dict:
 
 def test_report_in_headless_chromium(run, tmp_path, capsys):
     out = tmp_path / "rep"
-    assert main(["report", str(run), "--out", str(out), "--json"]) == 0
+    assert main(["report", str(run), "--out", str(out), "--scenarios", "payload-10,latency-2", "--json"]) == 0
     summary = json.loads(capsys.readouterr().out)
+    worlds = summary["runs"]["femur"]["robustness"]  # each design in each disturbed world, every task
+    assert {role: {t: set(w) for t, w in tasks.items()} for role, tasks in worlds.items()} == \
+        {role: {t: {"payload-10", "latency-2"} for t in ("stand", "nominal-trot")} for role in ("initial", "optimized")}
     assert summary["runs"]["femur"]["state"] == "finished" and summary["runs"]["femur"]["missing"] == []
     index = out / "index.html"
     assert Path(summary["out"]).samefile(index)
@@ -65,6 +68,8 @@ def test_report_in_headless_chromium(run, tmp_path, capsys):
     assert seen["missing_notes"] == 0
     for row in ("SMAV, legopt", "PQ, MuJoCo", "PZR, MuJoCo", "p1"):  # Table II in both engines
         assert row in seen["sections"]["comparison"]
+    for world in ("nominal", "payload-10", "latency-2"):
+        assert world in seen["sections"]["robustness"]
     # the animation: both designs in both engines on every task, drawn, and moving
     assert set(seen["canvas"]) == {f"{t}|{e}" for t in ("stand", "nominal-trot") for e in ("legopt", "MuJoCo")}
     assert all(v > 0.02 for v in seen["canvas"].values()), seen["canvas"]

@@ -197,6 +197,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("runs", nargs="+", help="run folders (finished, still running, or killed)")
     p.add_argument("--out", required=True, help="folder for index.html (self-contained: opens offline from disk)")
     p.add_argument("--no-mujoco", action="store_true", help="skip the MuJoCo validation (our simulator only)")
+    p.add_argument("--scenarios", default=None, metavar="standard|NAME,…",
+                   help="also run each design in disturbed MuJoCo worlds (validate/scenarios.py): falls per world")
     p = command("validate", c.validate, show.validate, "run a design in MuJoCo under the same planner + WBC "
                                                        "(sim-to-sim check); or --stride-plot: the paper's Fig. 6")
     one_task(p, ("all",))

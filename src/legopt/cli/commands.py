@@ -493,7 +493,7 @@ def report(args, outputs: Outputs) -> dict:
     from ..report.page import SECTIONS, render
 
     folder = outputs.folder(args.out, "--out")
-    data = build(args.runs, mujoco=not args.no_mujoco, progress=args.progress)
+    data = build(args.runs, mujoco=not args.no_mujoco, progress=args.progress, worlds=_scenarios(args))
     page = render(data)
     folder.mkdir(exist_ok=True)
     index = folder / "index.html"
@@ -502,6 +502,7 @@ def report(args, outputs: Outputs) -> dict:
             "runs": {r["view"].name: {"state": r["view"].state, "shown_as_optimized": r["view"].best_label,
                                       "missing": r["missing"], "table": r["comparison"]["rows"],
                                       "mujoco_falls": {d.role: d.falls for d in r["designs"]},
+                                      **({"robustness": {d.role: d.worlds for d in r["designs"]}} if data["worlds"] else {}),
                                       **_starts_summary(r["view"])}
                      for r in data["runs"]}}
 

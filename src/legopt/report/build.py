@@ -4,7 +4,8 @@ For each run it shows the initial and the optimized design (or the best iterate 
 still going or killed: report/runs.py), each rolled out again on the run's own tasks and horizon
 in our simulator and in MuJoCo (validate/), and from those records: the Table II comparison in
 both engines, tracking per task, the NOMINAL TROT stride integrands (Fig. 6), leg drawings
-(Fig. 5), the convergence of the run, and the robot moving (report/frames.py). Whatever cannot be
+(Fig. 5), the convergence of the run, the robot moving (report/frames.py), and on request how each
+design fares in disturbed MuJoCo worlds (validate/scenarios.py). Whatever cannot be
 computed (a run with no iteration yet, a design MuJoCo cannot load) is said in the page, not
 raised: a report of a broken run is the report a user most needs.
 """
@@ -51,6 +52,7 @@ class _Design:
         self.metrics = {e: {} for e in ENGINES}  # engine → task → {smav, pq, pzr}
         self.tracking = {e: {} for e in ENGINES}  # engine → task → tracking figures
         self.falls = {}  # task → MuJoCo's cause
+        self.worlds = {}  # task → scenario → MuJoCo's run in that disturbed world (validate/scenarios.py)
         self.missing = []
 
 
@@ -92,6 +94,21 @@ def _mujoco(view: RunView, d: _Design, progress):
             d.falls[task] = r.cause
         # a fall's metrics cover only the steps before it: shown, but not weighted with the others
         d.metrics["MuJoCo"][task] = {k: (None if r.fell else r.metrics.get(k)) for k in mt.METRICS}
+
+
+def _robustness(view: RunView, d: _Design, worlds, progress):
+    """The design in MuJoCo's disturbed worlds, every task (the nominal one is `_mujoco`'s run)."""
+    from ..validate.loop import validate
+
+    for task in view.problem.names:
+        progress(f"{view.name}, {d.role} design: MuJoCo, {task}, {len(worlds)} disturbed worlds")
+        for w in worlds:
+            try:
+                r = validate(view.problem, d.p, task, scenario=w)
+            except LegoptError as e:
+                d.missing.append(f"MuJoCo could not run the {d.role} design on {task} in world {w.name}: {e}")
+                continue
+            d.worlds.setdefault(task, {})[w.name] = {"fell": r.fell, "cause": r.cause, "metrics": r.metrics}
 
 
 def _stride(view: RunView, designs) -> bytes | None:
@@ -163,8 +180,9 @@ def _comparison(view: RunView, designs) -> dict:
             "journal_reproduced_rel": check}
 
 
-def build(paths, mujoco: bool = True, progress=silent) -> dict:
-    """Everything the page shows, for run folders `paths` (see page.render)."""
+def build(paths, mujoco: bool = True, progress=silent, worlds=()) -> dict:
+    """Everything the page shows, for run folders `paths` (see page.render); worlds: the disturbed
+    MuJoCo worlds (validate/scenarios.py) each design also runs in (none: no robustness check)."""
     t0 = time.perf_counter()
     views = read_runs(paths)
     runs, first = [], True
@@ -177,10 +195,13 @@ def build(paths, mujoco: bool = True, progress=silent) -> dict:
             first = False
             if mujoco:
                 _mujoco(view, d, progress)
+                if worlds:
+                    _robustness(view, d, worlds, progress)
         runs.append((view, designs))
     progress("drawing the figures")
     fig5, fig5_panels = _drawing(runs)
-    out = {"runs": [], "fig5": None if fig5 is None else _uri(fig5), "fig5_panels": fig5_panels, "mujoco": mujoco}
+    out = {"runs": [], "fig5": None if fig5 is None else _uri(fig5), "fig5_panels": fig5_panels, "mujoco": mujoco,
+           "worlds": [w.name for w in worlds] if mujoco else []}
     for view, designs in runs:
         cfg = view.config
         topo = cfg.robot.topology

@@ -14,7 +14,8 @@ from .. import metrics as mt
 from ..optimize.starts import spread_of
 from ..sim import tasks as tk
 
-SECTIONS = ("status", "configuration", "comparison", "convergence", "legs", "stride", "tracking", "animation")
+SECTIONS = ("status", "configuration", "comparison", "convergence", "legs", "stride", "tracking", "robustness",
+            "animation")
 
 _CSS = """
 body{font:14px/1.45 system-ui,sans-serif;margin:0 auto;max-width:1200px;padding:0 18px 40px;color:#222}
@@ -215,6 +216,38 @@ def _tracking_table(run) -> str:
     return f"<table><tr><th></th>{head}</tr>{''.join(body)}</table>"
 
 
+def _robustness(run, worlds) -> str:
+    """Per disturbed world, each design's falls (which tasks) or its own metric's weighted value."""
+    designs = [d for d in run["designs"] if d.worlds]
+    if not designs:
+        return ""
+    view = run["view"]
+    metric = mt.metric(view.config.spec.metric)
+    names = view.problem.names
+    head = "".join(f"<th>{_e(d.role)}</th>" for d in designs)
+    body, falls = [], {d.role: 0 for d in designs}
+    for w in ["nominal", *worlds]:
+        cells = []
+        for d in designs:
+            runs = {t: ({"fell": t in d.falls, "metrics": d.metrics["MuJoCo"].get(t) or {}} if w == "nominal"
+                        else d.worlds.get(t, {}).get(w)) for t in names}
+            fell = [t for t, r in runs.items() if r is None or r["fell"]]
+            falls[d.role] += len(fell)
+            if fell:
+                cells.append(f'<td class="worse">fell: {_e(", ".join(fell))}</td>')
+            else:
+                counted = mt.counted(names, view.problem.weights, view.problem.moving)[metric.name]
+                vals = [runs[t]["metrics"].get(metric.name) for t, _ in counted]
+                v = None if not counted or None in vals else sum(s * x for (_, s), x in zip(counted, vals))
+                cells.append(f'<td class="n">{_num(v)}</td>')
+        body.append(f"<tr><th>{_e(w)}</th>{''.join(cells)}</tr>")
+    total = (len(worlds) + 1) * len(names)
+    summary = "; ".join(f"{_e(r)}: {n} of {total} runs fell" for r, n in falls.items())
+    return (f'<h3>{_e(view.name)}</h3><table><tr><th>world</th>{head}</tr>{"".join(body)}</table>'
+            f'<p class="note">{summary}. A cell is the run\'s weighted {_e(metric.label)} ({_e(metric.unit)}) in that '
+            f'world where every task stood, else the tasks that fell.</p>')
+
+
 def _img(uri, alt: str, cls: str) -> str:
     return f'<img class="{cls}" alt="{_e(alt)}" src="{uri}">'
 
@@ -345,6 +378,12 @@ def render(report: dict) -> str:
                  '<p class="note">Base height and forward speed against the planner\'s reference (dashed), the larger '
                  'of |roll| and |pitch|, the worst stance foot\'s height off the ground, and the largest closed-chain '
                  'gap.</p></section>')
+    worlds = report.get("worlds", [])
+    robust = "".join(_robustness(r, worlds) for r in runs) if worlds else \
+        '<p class="note">Not run: `legopt report … --scenarios standard` runs every design in disturbed worlds.</p>'
+    parts.append('<section id="robustness"><h2>Robustness in disturbed MuJoCo worlds</h2>' + robust +
+                 '<p class="note">Pushes, payloads, friction, the trunk\'s mass and a control delay that the controller '
+                 'does not know of (validate/scenarios.py); "nominal" is the validation above.</p></section>')
     parts.append('<section id="animation"><h2>The robot moving</h2>' + _viewer(runs) + "</section>")
     return (f'<!DOCTYPE html><html lang="en"><head><meta charset="utf-8"><title>legopt report: {_e(names)}</title>'
             f'<meta name="viewport" content="width=device-width, initial-scale=1"><style>{_CSS}</style></head>'
