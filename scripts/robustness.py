@@ -6,13 +6,15 @@ Dog V2 and the default Dog V3.
 
 One `legopt validate --task all --scenarios standard --json` per design (NAME.json, skipped when it
 exists); robustness.md is the table of docs/results.md: falls out of 80 (4 tasks × 20 worlds), which
-scenarios fell, and the spread of each metric over the worlds that stood (Table I's weights).
+worlds felled it (in how many of the four tasks), and the range of each weighted metric over the worlds in
+which all four tasks stood (Table I's weights; its spread relative to the nominal world's).
 """
 
 import argparse
 import json
 import subprocess
 import sys
+from collections import Counter
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -42,7 +44,8 @@ def run(name, stem, robot, design, out: Path) -> dict:
 def row(name, d) -> str:
     falls = sum(r["falls"] for r in d["robustness"].values())
     total = sum(r["scenarios"] for r in d["robustness"].values())
-    which = sorted({f"{s} ({t.split('-')[0]})" for t, r in d["robustness"].items() for s in r["fell"]})
+    fell = Counter(s for r in d["robustness"].values() for s in r["fell"])  # world → tasks fallen in it
+    which = [f"{s} ×{n}" if n > 1 else s for s, n in sorted(fell.items(), key=lambda x: (-x[1], x[0]))]
     cells = []
     for k in ("smav", "pzr"):  # the weighted figure's range over the worlds in which all four tasks stood
         worlds = [w for w in next(iter(d["scenarios"].values()))
@@ -60,7 +63,7 @@ def main():
     args = ap.parse_args()
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    lines = ["| design | falls | fell (task) | weighted SMAV [N²m²] where all four stood (spread) | weighted PZR [W] |",
+    lines = ["| design | falls | worlds that felled it (× tasks) | weighted SMAV [N²m²] where all four stood (spread) | weighted PZR [W] |",
              "|---|---|---|---|---|"]
     for name, (stem, robot, design) in DESIGNS.items():
         lines.append(row(name, run(name, stem, robot, design, out)))

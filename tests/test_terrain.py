@@ -82,6 +82,9 @@ def test_turned_gravity_is_mujocos_turned_world(slope, cross, rng):
 def test_too_steep_is_refused(tmp_path, capsys):
     with pytest.raises(ConfigError, match="task up: slope = 40° is steeper than ±30°"):
         tk.Task("up", None, 0.4, "trot", 1.0, slope=40.0)
+    with pytest.raises(ConfigError, match="task both: slope 25° and cross_slope -25° make a plane 34.8° steep"):
+        tk.Task("both", None, 0.4, "trot", 1.0, slope=25.0, cross_slope=-25.0)
+    assert terrain.tilt(10.0, 10.0) == pytest.approx(14.106, abs=1e-3)
     f = tmp_path / "steep.toml"
     f.write_text('[[task]]\nname = "wall"\ngait = "trot"\ncross_slope = -31\n')
     assert_one_line_error(main, ["evaluate", "--robot", "dog-v2", "--tasks", str(f), "--steps", "5"], capsys,

@@ -26,12 +26,20 @@ from ..model.dynamics import GRAVITY
 MAX_SLOPE_DEG = 30.0  # steeper than any task here and near the friction angle atan(0.7) = 35°
 
 
+def tilt(slope: float = 0.0, cross_slope: float = 0.0) -> float:
+    """The plane's steepest angle, degrees (its normal's angle from the vertical)."""
+    return math.degrees(math.acos(min(1.0, math.cos(math.radians(slope)) * math.cos(math.radians(cross_slope)))))
+
+
 def check(where: str, slope: float, cross_slope: float) -> None:
-    """Refuse a plane too steep to stand on: either angle beyond ±MAX_SLOPE_DEG."""
+    """Refuse a plane too steep to stand on: either angle, or the two together, beyond MAX_SLOPE_DEG."""
     for key, v in (("slope", slope), ("cross_slope", cross_slope)):
         if abs(v) > MAX_SLOPE_DEG:
             raise ConfigError(f"{where}: {key} = {v:g}° is steeper than ±{MAX_SLOPE_DEG:g}° "
                               f"(the feet's friction angle is atan(0.7) = 35°)")
+    if tilt(slope, cross_slope) > MAX_SLOPE_DEG:
+        raise ConfigError(f"{where}: slope {slope:g}° and cross_slope {cross_slope:g}° make a plane "
+                          f"{tilt(slope, cross_slope):.1f}° steep, steeper than {MAX_SLOPE_DEG:g}°")
 
 
 def rotation(slope: float = 0.0, cross_slope: float = 0.0) -> np.ndarray:
