@@ -265,7 +265,7 @@ def test_jacobian_wrt_state_matches_central_differences():
     contact, _ = contact_schedule(t, spec, CFG)
     ref = base_reference(t, spec, CFG, BASE0)
     steady = PlannerState(FEET0 + jnp.array([0.9, 0.0, 0.0]), FEET0 + jnp.array([1.1, 0, 0]),
-                          contact, FEET0[:, 2], jnp.zeros(4))
+                          contact, FEET0[:, 2], jnp.zeros(4), -jnp.ones(4))
     switching = steady._replace(prev_contact=1 - contact)   # every foot changes phase now
     base_pos = ref.pos + jnp.array([0.01, -0.02, 0.005])
     v = ref.vel + jnp.array([0.05, 0.03, -0.01])

@@ -58,7 +58,8 @@ def test_turned_gravity_is_mujocos_turned_world(slope, cross, rng):
     robot = get_robot("dog-v3")
     p = robot.defaults()
     topo, geom = robot.topology, robot.build(p)
-    m = mujoco.MjModel.from_xml_string(export_design(robot, p, slope, cross))
+    m = mujoco.MjModel.from_xml_string(export_design(robot, p, tk.Task("t", None, 0.0, "stand", 1.0, slope=slope,
+                                                                       cross_slope=cross)))
     d = mujoco.MjData(m)
     R = terrain.rotation(slope, cross)
     f = jax.jit(lambda q, u: dyn.dynamics(topo, geom, q, u, jnp.asarray(terrain.gravity(slope, cross))))

@@ -15,14 +15,17 @@ from .sim import terrain
 from .sim.initial_state import solve_initial_state
 
 
-def export_design(robot: Robot, p, slope: float = 0.0, cross_slope: float = 0.0) -> str:
+def export_design(robot: Robot, p, task=None) -> str:
     """MJCF of design p with keyframe `home` at its solved standing state (and its guides, if any), on
-    the flat ground or on a plane of the given slope and cross slope (degrees: sim/terrain.py), the
-    standing state turned onto it."""
+    the ground of `task` (sim.tasks.Task; None: flat): a sloping plane turned, the standing state turned
+    onto it, or the stairs' boxes (sim/terrain.py)."""
     p = np.asarray(p, dtype=float)
     report = solve_initial_state(robot, p)
     guides = robot.guides(p) if robot.guides is not None else ()
-    if slope == 0.0 and cross_slope == 0.0:
-        return to_mjcf(robot.topology, robot.build(p), home_qpos=report.q0, guides=guides)
-    return to_mjcf(robot.topology, robot.build(p), home_qpos=terrain.to_world(report.q0, slope, cross_slope),
-                   guides=guides, ground_quat=terrain.quaternion(slope, cross_slope))
+    slope, cross = (0.0, 0.0) if task is None else (task.slope, task.cross_slope)
+    if slope == 0.0 and cross == 0.0:
+        return to_mjcf(robot.topology, robot.build(p), home_qpos=report.q0, guides=guides,
+                       ground_z=0.0 if task is None else terrain.plane_height(task),
+                       steps=() if task is None else terrain.boxes(task))
+    return to_mjcf(robot.topology, robot.build(p), home_qpos=terrain.to_world(report.q0, slope, cross),
+                   guides=guides, ground_quat=terrain.quaternion(slope, cross))

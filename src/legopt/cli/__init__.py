@@ -128,7 +128,7 @@ def build_parser() -> argparse.ArgumentParser:
     one_task(p)
     control(p)
     steps(p)
-    p.add_argument("--save", default=None, help="write the trajectory (npz: t, q, u, tau, lam, contact) and a PNG beside it")
+    p.add_argument("--save", default=None, help="write the trajectory (npz: t, q, u, tau, lam, contact, feet_pos) and a PNG beside it")
     p = command("evaluate", c.evaluate, show.evaluate, "metrics and tracking figures on the tasks of Table I")
     steps(p)
     task_list(p)

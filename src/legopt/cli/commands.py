@@ -151,7 +151,7 @@ def export(args, outputs: Outputs) -> dict:
     out = outputs.file(args.out, "--out")
     spec = _one_task(args, get_robot(args.robot))
     design = _design(args, _tasks(args))
-    xml = export_design(design.robot, design.p, spec.slope, spec.cross_slope)
+    xml = export_design(design.robot, design.p, spec)
     write_text(out, xml)
     return {"robot": design.robot.name, "out": str(out), "bytes": len(xml), "params": design.params,
             "task": spec.name, "slope_deg": spec.slope, "cross_slope_deg": spec.cross_slope}
@@ -176,7 +176,8 @@ def simulate(args, outputs: Outputs) -> dict:
         from ..report.plots import plot_trajectory
 
         with atomic(save) as tmp, open(tmp, "wb") as f:  # a file object: numpy appends no second ".npz"
-            np.savez(f, t=traj.t, q=traj.q, u=traj.u, tau=traj.tau, lam=traj.lam, contact=traj.contact)
+            np.savez(f, t=traj.t, q=traj.q, u=traj.u, tau=traj.tau, lam=traj.lam, contact=traj.contact,
+                     feet_pos=traj.feet_pos)
         topo = design.robot.topology
         png = save.with_suffix(".png")
         with atomic(png) as tmp:

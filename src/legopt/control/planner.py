@@ -13,7 +13,8 @@ No ``stop_gradient`` is used anywhere: the only discontinuities are the contact
 transitions, and those are driven by time alone, so every output is piecewise
 smooth in the state and its derivative is the physically meaningful one (e.g. a
 foot that lands elsewhere really does move the later stance target and the next
-swing's start).
+swing's start). Over stairs (`ground_height`, `stairs_pose`) one more is driven by the
+state: the tread a swing aims at, chosen from the predicted foothold at lift-off.
 """
 from __future__ import annotations
 
@@ -28,6 +29,7 @@ __all__ = [
     "GaitConfig", "Reference", "stance_time", "swing_time",
     "contact_schedule", "catmull_rom", "catmull_rom_padded",
     "BaseTarget", "base_reference", "raibert_foothold", "swing_trajectory",
+    "ground_height", "tread_of", "on_tread", "smooth_stairs", "stairs_pose",
     "PlannerState", "Targets", "planner_init", "plan",
 ]
 
@@ -96,6 +98,8 @@ class Reference(NamedTuple):
     bounce: jax.Array         # 1.0: the base follows a ballistic height profile (a gait with flight)
     wbc_scale: jax.Array      # (4,) factors on WBCConfig's w_base_lin, w_base_ang, w_swing, w_torque
     gravity: jax.Array        # (3,) g in the task's ground frame, m/s² ((0, 0, −9.81) on the flat: sim/terrain.py)
+    stairs: jax.Array         # (5,) rise, run, count, at of the stairs ahead (`ground_height`; count 0: none)
+                              # and reach, the hips' half spacing along the body (`stairs_pose`)
 
 
 def stance_time(spec: Reference):
@@ -190,8 +194,8 @@ class BaseTarget(NamedTuple):
     pos: jax.Array      # (3,) world position of the base
     vel: jax.Array      # (3,) exact time derivative of pos
     acc: jax.Array      # (3,) exact time derivative of vel
-    rpy: jax.Array      # (3,) roll, pitch (zero: level) and the heading ψ
-    omega: jax.Array    # (3,) world angular velocity: (0, 0, ψ')
+    rpy: jax.Array      # (3,) roll (zero), pitch (zero but over stairs: `stairs_pose`) and the heading ψ
+    omega: jax.Array    # (3,) world angular velocity: (0, 0, ψ') off stairs
     domega: jax.Array   # (3,) its time derivative
 
 
@@ -274,6 +278,9 @@ def base_reference(t, spec: Reference, cfg: GaitConfig, base0) -> BaseTarget:
     vx, vy = hx * Sv, hy * Sv
     ax, ay = hx * dSv / T - W * Sv * vy, hy * dSv / T + W * Sv * vx  # d/dt (R(ψ) v S), ψ' = W S
 
+    # over stairs the base rises and pitches with the treads under its hips (`stairs_pose`)
+    (hs, dhs, ddhs), (th, dth, ddth) = stairs_pose(x, vx, ax, spec.stairs)
+    z, vz, az = z + hs, vz + dhs, az + ddhs
     # on a slope the base leans uphill of its feet over the settle (`plumb`), four feet down
     Sl, dSl, ddSl, _ = _smootherstep(t / cfg.settle_time)
     lx, ly = -plumb(spec)
@@ -284,8 +291,62 @@ def base_reference(t, spec: Reference, cfg: GaitConfig, base0) -> BaseTarget:
     pos = jnp.stack([x, y, z])
     vel = jnp.stack([vx, vy, vz])
     acc = jnp.stack([ax, ay, az])
-    return BaseTarget(pos, vel, acc, jnp.stack([zero, zero, psi]), jnp.stack([zero, zero, W * Sv]),
-                      jnp.stack([zero, zero, W * dSv / T]))
+    # R = R_z(ψ) R_y(θ): ω = ψ' e_z + θ' R_z(ψ) e_y (θ ≡ 0 off stairs, which run without a turn)
+    dpsi, ddpsi = W * Sv, W * dSv / T
+    omega = jnp.stack([-sin * dth, cos * dth, dpsi])
+    domega = jnp.stack([-cos * dpsi * dth - sin * ddth, -sin * dpsi * dth + cos * ddth, ddpsi])
+    return BaseTarget(pos, vel, acc, jnp.stack([zero, th, psi]), omega, domega)
+
+
+# ---------------------------------------------------------------- stairs along the heading
+
+def ground_height(x, stairs):
+    """Height of the stairs' treads at x (along the heading, the ground frame), above the ground at the
+    start: `count` steps of `rise` (negative: down) and depth `run`, the first riser at x = `at`, the last
+    tread the landing beyond. stairs = (rise, run, count, at); count 0: flat, exactly 0."""
+    rise, run, count, at = stairs[..., 0], stairs[..., 1], stairs[..., 2], stairs[..., 3]
+    return rise * jnp.clip(jnp.floor((x - at) / run) + 1.0, 0.0, count)
+
+
+def tread_of(x, stairs):
+    """Index of the tread at x: −1 the ground before the stairs, count − 1 the landing after."""
+    return jnp.clip(jnp.floor((x - stairs[..., 3]) / stairs[..., 1]), -1.0, stairs[..., 2] - 1.0)
+
+
+def on_tread(x, tread, stairs):
+    """x moved onto the middle half of tread `tread` (a quarter of the run from each edge: a foot never
+    lands on a nosing), unchanged without stairs."""
+    run, count, at = stairs[..., 1], stairs[..., 2], stairs[..., 3]
+    lo = jnp.where(tread < 0, -jnp.inf, at + tread * run + 0.25 * run)
+    hi = jnp.where(tread >= count - 1, jnp.inf, at + (tread + 1.0) * run - 0.25 * run)
+    return jnp.where(count > 0, jnp.clip(x, lo, hi), x)
+
+
+def smooth_stairs(x, stairs):
+    """The stairs smoothed for the base to follow: each riser's rise spread over one run centred on it
+    by a quintic (C², flat at the treads' centres), and its first two derivatives in x."""
+    rise, run, count, at = stairs[..., 0], stairs[..., 1], stairs[..., 2], stairs[..., 3]
+    u = (x - at) / run + 0.5
+    k = jnp.clip(jnp.floor(u), 0.0, jnp.maximum(count - 1.0, 0.0))
+    S, dS, ddS, _ = _smootherstep(u - k)
+    inside = (u >= 0.0) & (u < count)
+    H = jnp.where(u >= count, count, jnp.where(inside, k + S, 0.0))
+    return rise * H, jnp.where(inside, rise * dS / run, 0.0), jnp.where(inside, rise * ddS / run ** 2, 0.0)
+
+
+def stairs_pose(x, vx, ax, stairs):
+    """The base over stairs at path position x (velocity vx, acceleration ax along it): its height above
+    the start's ground, the mean of the smoothed treads (`smooth_stairs`) under the front and the hind
+    hips (stairs[4] ahead of and behind x), and its pitch θ, nose up by the slope between them; each as
+    (value, d/dt, d²/dt²). Exactly zero off stairs."""
+    reach = stairs[..., 4]
+    (hf, dhf, ddhf), (hh, dhh, ddhh) = smooth_stairs(x + reach, stairs), smooth_stairs(x - reach, stairs)
+    z = (0.5 * (hf + hh), 0.5 * (dhf + dhh) * vx, 0.5 * (ddhf + ddhh) * vx * vx + 0.5 * (dhf + dhh) * ax)
+    span = jnp.where(reach > 0, 2.0 * reach, 1.0)
+    s, ds = (hf - hh) / span, (dhf - dhh) / span * vx
+    dds = (ddhf - ddhh) / span * vx * vx + (dhf - dhh) / span * ax
+    k = 1.0 / (1.0 + s * s)
+    return z, (-jnp.arctan(s), -ds * k, -dds * k + 2.0 * s * ds * ds * k * k)
 
 
 # ------------------------------------------------------------------- feet, footholds
@@ -328,13 +389,30 @@ def swing_trajectory(liftoff, foothold, swing_phase, spec: Reference):
     rest, and with level ground (F_z = L_z) the apex tangent is horizontal and z
     rises monotonically to exactly swing_height.  The derivatives treat F as fixed
     over the step; at steady state the Raibert prediction keeps F (nearly) still.
+    Over stairs the apex stands swing_height above the higher of L and F, right above the
+    edge the swing crosses (`_stairs_apex`).
     """
     lift = jnp.zeros(3, liftoff.dtype).at[2].set(spec.swing_height)
-    apex = 0.5 * (liftoff + foothold) + lift
+    apex = jnp.where(spec.stairs[2] > 0, _stairs_apex(liftoff, foothold, spec.stairs), 0.5 * (liftoff + foothold)) + lift
     points = jnp.stack([apex, liftoff, apex, foothold, apex], axis=1)     # (4, 5, 3)
     pos, dpos, ddpos = jax.vmap(catmull_rom_padded)(points, swing_phase)
     sdot = 1.0 / swing_time(spec)        # swing_phase is linear in time: no s-ddot term
     return pos, dpos * sdot, ddpos * sdot ** 2
+
+
+def _stairs_apex(liftoff, foothold, stairs):
+    """The swing's apex over stairs, before the lift: at the height of the higher end, and where the
+    swing crosses an edge, above it — the first riser ahead of L going up (the foot rises before it
+    moves on), the last nosing before F going down (it moves on before it drops); the treads between
+    are lower than that end, so the spline, monotone from the apex, clears them."""
+    rise, run, count, at = stairs[..., 0], stairs[..., 1], stairs[..., 2], stairs[..., 3]
+    L, F = liftoff[:, 0], foothold[:, 0]
+    up = at + jnp.clip(jnp.ceil((L - at) / run), 0.0, count - 1.0) * run
+    down = at + jnp.clip(jnp.floor((F - at) / run), 0.0, count - 1.0) * run
+    edge = jnp.where(rise > 0, up, down)
+    mid = 0.5 * (liftoff + foothold)
+    x = jnp.where((edge > L) & (edge < F), edge, mid[:, 0])
+    return jnp.stack([x, mid[:, 1], jnp.maximum(liftoff[:, 2], foothold[:, 2])], axis=1)
 
 
 # ------------------------------------------------------------------------- planner
@@ -345,6 +423,7 @@ class PlannerState(NamedTuple):
     prev_contact: jax.Array   # (4,) contact flag of the previous call (1.0 / 0.0)
     ground_z: jax.Array       # (4,) ground height under each foot: its initial z
     liftoff_phase: jax.Array  # (4,) swing phase at the first swing sample of the last swing
+    tread: jax.Array          # (4,) the stairs' tread each foot's last swing aims at (`tread_of`; −1 before them)
 
 
 class Targets(NamedTuple):
@@ -360,7 +439,8 @@ def planner_init(feet_pos) -> PlannerState:
     """All feet in stance where they stand; their heights define the (flat) ground."""
     feet_pos = jnp.asarray(feet_pos)
     n = feet_pos.shape[0]
-    return PlannerState(feet_pos, feet_pos, jnp.ones(n, feet_pos.dtype), feet_pos[:, 2], jnp.zeros(n, feet_pos.dtype))
+    return PlannerState(feet_pos, feet_pos, jnp.ones(n, feet_pos.dtype), feet_pos[:, 2], jnp.zeros(n, feet_pos.dtype),
+                        -jnp.ones(n, feet_pos.dtype))
 
 
 def plan(c, state: PlannerState, t, base_vel, hip_pos_world, feet_pos):
@@ -399,12 +479,18 @@ def plan(c, state: PlannerState, t, base_vel, hip_pos_world, feet_pos):
     # Foothold and stance-target height: the ground under the foot as seen at
     # planner_init, not a measured z, so a touchdown error can neither be held
     # through the stance nor ratchet the ground up stride by stride.
-    stance_pos = jnp.where(landed, feet_pos.at[:, 2].set(state.ground_z), state.stance_pos)
+    # Over stairs that ground is the tread the swing aimed at, chosen at lift-off (`tread_of` the
+    # foothold then) and kept through the swing, so the foothold moves within it, never across an edge.
+    stairs = spec.stairs
+    tread_z = lambda tread: state.ground_z + stairs[0] * jnp.clip(tread + 1.0, 0.0, stairs[2])  # noqa: E731
+    stance_pos = jnp.where(landed, feet_pos.at[:, 2].set(tread_z(state.tread)), state.stance_pos)
     liftoff_phase = jnp.where(lifted[:, 0], swing_phase, state.liftoff_phase)
 
     time_to_touchdown = (1.0 - swing_phase) * swing_time(spec)
     foothold = raibert_foothold(hip_pos_world, base_vel, base.vel, time_to_touchdown,
                                 state.ground_z, spec)
+    tread = jnp.where(lifted[:, 0], tread_of(foothold[:, 0], stairs), state.tread)
+    foothold = jnp.stack([on_tread(foothold[:, 0], tread, stairs), foothold[:, 1], tread_z(tread)], axis=1)
 
     def phase_at(dt, in_stance):   # swing phase at t + dt, `in_stance` where the foot is down then
         c, s = contact_schedule(t + dt, spec, cfg)
@@ -424,4 +510,4 @@ def plan(c, state: PlannerState, t, base_vel, hip_pos_world, feet_pos):
         contact=contact,
         landing=(1.0 - contact) * contact_schedule(t + 2.0 * h, spec, cfg)[0],
     )
-    return PlannerState(liftoff_pos, stance_pos, contact, state.ground_z, liftoff_phase), targets
+    return PlannerState(liftoff_pos, stance_pos, contact, state.ground_z, liftoff_phase, tread), targets

@@ -100,12 +100,14 @@ class WBCOutput(NamedTuple):
     sol: QPSolution
 
 
-def _orientation_error(R, yaw):
-    """Rotation error toward the level reference of heading `yaw`, world frame (vee of the skew
-    part of R_ref Rᵀ − R R_refᵀ, R_ref = R_z(yaw))."""
-    c, s = jnp.cos(yaw), jnp.sin(yaw)
+def _orientation_error(R, rpy):
+    """Rotation error toward the reference of pitch rpy[1] (zero but over stairs) and heading rpy[2],
+    world frame (vee of the skew part of R_ref Rᵀ − R R_refᵀ, R_ref = R_z(yaw) R_y(pitch))."""
+    c, s = jnp.cos(rpy[2]), jnp.sin(rpy[2])
     zero, one = 0.0 * c, 1.0 + 0.0 * c
     R_ref = jnp.array([[c, -s, zero], [s, c, zero], [zero, zero, one]])
+    cp, sp = jnp.cos(rpy[1]), jnp.sin(rpy[1])
+    R_ref = R_ref @ jnp.array([[cp, zero, sp], [zero, one, zero], [-sp, zero, cp]])
     E = R_ref @ R.T - R @ R_ref.T
     return 0.5 * jnp.array([E[2, 1], E[0, 2], E[1, 0]])
 
@@ -134,7 +136,7 @@ def assemble(c, q, u, D: Dynamics, base_R, tg: Targets) -> QP:
     bt = tg.base
     a_lin = bt.acc + jnp.asarray(cfg.base_kp_lin) * (bt.pos - q[:3]) + jnp.asarray(cfg.base_kd_lin) * (bt.vel - u[:3])
     omega_w = base_R @ u[3:6]
-    a_ang_w = jnp.asarray(cfg.base_kp_ang) * _orientation_error(base_R, bt.rpy[2]) + jnp.asarray(cfg.base_kd_ang) * (bt.omega - omega_w) + bt.domega
+    a_ang_w = jnp.asarray(cfg.base_kp_ang) * _orientation_error(base_R, bt.rpy) + jnp.asarray(cfg.base_kd_ang) * (bt.omega - omega_w) + bt.domega
     swing = (1.0 - c_flag)[:, None]
     land = jnp.zeros((nf, 3)).at[:, 2].set(tg.landing) > 0.5  # z of a foot on its last two swing steps
     kp = jnp.where(land, 1.0 / h**2, cfg.swing_kp)

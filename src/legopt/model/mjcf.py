@@ -30,9 +30,10 @@ def _f(x) -> str:
 
 
 def to_mjcf(topo: Topology, geom: Geometry, home_qpos=None, timestep: float = TIMESTEP, guides=(),
-            ground_quat=None) -> str:
+            ground_quat=None, ground_z: float = 0.0, steps=()) -> str:
     """The MJCF of the tree; ground_quat (w, x, y, z): the ground plane turned so (a slope: sim/terrain.py;
-    home_qpos is then already the world's)."""
+    home_qpos is then already the world's); ground_z: the plane's height; steps: (centre, half-sizes) of
+    boxes on it (stairs), named ground_step_i and colliding as the plane does."""
     r = np.asarray(joint_positions(geom))
     sites = np.asarray(site_positions_local(geom))
     mass, com, inertia = (np.asarray(a) for a in (geom.mass, geom.com, geom.inertia))
@@ -98,6 +99,10 @@ def to_mjcf(topo: Topology, geom: Geometry, home_qpos=None, timestep: float = TI
         for d, limit in zip(topo.actuated_dofs, topo.torque_limits)
     )
     turn = "" if ground_quat is None else f' quat="{_f(ground_quat)}"'
+    turn += "" if not ground_z else f' pos="0 0 {ground_z:.17g}"'
+    boxes = "".join(f'    <geom name="ground_step_{i}" type="box" pos="{_f(c)}" size="{_f(hs)}" contype="1" conaffinity="1" '
+                    f'condim="3" friction="{FRICTION} 0.005 0.0001" rgba="0.7 0.75 0.7 1"/>\n'
+                    for i, (c, hs) in enumerate(steps))
     key = ""
     if home_qpos is not None:
         key = f'  <keyframe>\n    <key name="home" qpos="{_f(home_qpos)}" qvel="{_f(np.zeros(topo.nv))}"/>\n  </keyframe>\n'
@@ -110,7 +115,7 @@ def to_mjcf(topo: Topology, geom: Geometry, home_qpos=None, timestep: float = TI
   <worldbody>
     <light pos="0 0 3" dir="0 0 -1"/>
     <geom name="ground" type="plane" size="0 0 0.05"{turn} contype="1" conaffinity="1" condim="3" friction="{FRICTION} 0.005 0.0001" rgba="0.8 0.85 0.8 1"/>
-{worldbody}
+{boxes}{worldbody}
   </worldbody>
 {tendons}  <equality>
 {equality}{guide_eqs}

@@ -154,7 +154,7 @@ def losses_of(problem: Problem, barrier: Barrier, trajs, p):
            # and one the controller did not carry out: chains that opened, a stance foot off the ground
            "loop_residual_max": jnp.max(trajs.loop_residual),
            "joint_range_violation_max": jnp.max(trajs.range_violation),
-           "stance_height_error_max": stance_height_error(trajs)}
+           "stance_height_error_max": stance_height_error(trajs, problem.refs.stairs)}
     return _senses() * weighted + _scales() * cond, aux
 
 
@@ -183,10 +183,12 @@ def batch_losses(problem: Problem, barrier: Barrier, P, guesses):
     return jax.vmap(lambda tr, p: losses_of(problem, barrier, tr, p))(per_design, P)
 
 
-def stance_height_error(trajs):
-    """Worst height of a stance foot off the ground it stood on at the start (all tasks and steps), m."""
-    z = trajs.feet_pos[..., 2]
-    return jnp.max(jnp.where(trajs.contact > 0.5, jnp.abs(z - z[..., :1, :]), 0.0))
+def stance_height_error(trajs, stairs):
+    """Worst height of a stance foot off the ground under it (all tasks and steps), m: its height at the
+    start (the flat ground it stood on) and the tread of the task's stairs under it (stairs (T, 4))."""
+    f = trajs.feet_pos
+    step = jax.vmap(lambda x, s: pl.ground_height(x, s) - pl.ground_height(x[:1], s))(f[..., 0], stairs)
+    return jnp.max(jnp.where(trajs.contact > 0.5, jnp.abs(f[..., 2] - f[..., :1, :, 2] - step), 0.0))
 
 
 def metric_weights(metric: str):

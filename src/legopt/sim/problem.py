@@ -141,6 +141,20 @@ def _weights(ts, weights) -> tuple[float, ...]:
     return w
 
 
+def _check_stairs_ahead(robot: Robot, ts) -> None:
+    """Stairs must begin ahead of the front feet (in the stance pose they stand under the hips): the
+    planner takes the ground under every foot at the start for the flat before the first riser."""
+    stairs = [t for t in ts if t.stairs_rise]
+    if not stairs:
+        return
+    front = float(tk.hips_x(robot).max())
+    for t in stairs:
+        if t.stairs_at <= front + 0.25 * t.stairs_run:
+            raise ConfigError(f"task {t.name}: stairs_at = {t.stairs_at:g} m puts the first riser under or behind "
+                              f"{robot.name}'s front feet (x = {front:.3f} m at the start): give it more than "
+                              f"{front + 0.25 * t.stairs_run:.3f} m")
+
+
 def problem(robot: Robot, tasks=None, steps: int | None = None, weights=None, gait: GaitConfig | None = None,
             wbc: WBCConfig = WBCConfig()) -> Problem:
     """The Problem of `robot` on `tasks` (None: Table I; a task file's path; names or Tasks), at the
@@ -156,6 +170,7 @@ def problem(robot: Robot, tasks=None, steps: int | None = None, weights=None, ga
         raise ConfigError(f"steps must be a whole number ≥ 1, got {steps!r}")
     steps = int(steps)
     check_horizon(robot.topology, steps, len(ts))
+    _check_stairs_ahead(robot, ts)
     gait = tk.gait_for(robot) if gait is None else gait
     nominal = tk.task("nominal-trot", robot).speed
     return Problem(robot, steps, tk.H, gait, wbc, tk.reference(ts, robot, gait), np.asarray(_weights(ts, weights)),

@@ -27,6 +27,7 @@ import numpy as np
 
 from ..control.planner import GaitConfig, Reference, contact_schedule
 from ..errors import ConfigError
+from ..model.tree import joint_positions
 from ..files import read_toml
 from . import gaits, terrain
 
@@ -57,6 +58,10 @@ class Task:
     swing_height: float | None = None
     slope: float = 0.0  # degrees: the ground rises along the heading (sim/terrain.py; negative: downhill)
     cross_slope: float = 0.0  # degrees: the ground rises to the base's left
+    stairs_rise: float = 0.0  # m: each step of the stairs ahead (negative: down; 0: no stairs; sim/terrain.py)
+    stairs_run: float = 0.3  # m: each tread's depth
+    stairs_count: int = 1  # steps (1: a single step up or down)
+    stairs_at: float = 0.5  # m: the first riser, ahead of the base's start along the heading
 
     def __post_init__(self):
         where = f"task {self.name}"
@@ -67,6 +72,7 @@ class Task:
         for key in ("speed", "weight", "lateral_speed", "yaw_rate", "slope", "cross_slope"):
             _finite(where, key, getattr(self, key))
         terrain.check(where, self.slope, self.cross_slope)
+        terrain.check_stairs(self)
         for key in ("height", "duration", "stride_period", "swing_height"):
             if getattr(self, key) is not None:
                 _finite(where, key, getattr(self, key), positive=True)
@@ -101,6 +107,14 @@ REFERENCE_HEIGHT = 0.48  # m: the stance height Table I was made for
 
 def _scale(robot) -> float:
     return 1.0 if robot is None else robot.nominal_height / REFERENCE_HEIGHT
+
+
+def hips_x(robot=None) -> np.ndarray:
+    """The hips' x in the base frame at the robot's default design (None: Table I's dogs, ±0.3 m); the
+    feet stand under them at the start (the stance pose)."""
+    if robot is None:
+        return np.array([0.3, 0.3, -0.3, -0.3])
+    return np.asarray(joint_positions(robot.build(robot.defaults())))[list(robot.topology.hip_bodies), 0]
 
 
 def for_robot(robot=None) -> dict[str, Task]:
@@ -189,12 +203,13 @@ def reference(items, robot=None, gait: GaitConfig | None = None) -> Reference:
     single = isinstance(items, (str, Task))
     ts = (task(items, robot),) if single else tasks(items, robot)
     rows = []
+    reach = float(np.ptp(hips_x(robot))) / 2 if any(t.stairs_rise for t in ts) else 0.0
     for t in ts:
         n = planner_numbers(t, robot, gait)
         stance = REFERENCE_HEIGHT if robot is None else robot.nominal_height
         rows.append(dict(height=stance if t.height is None else t.height, velocity=t.speed, stepping=float(t.stepping),
                          lateral=t.lateral_speed, yaw_rate=t.yaw_rate, bounce=float(gaits.gait(t.gait).flight),
-                         wbc_scale=(1.0,) * 4, gravity=tuple(terrain.gravity(t.slope, t.cross_slope)), **n))
+                         wbc_scale=(1.0,) * 4, gravity=tuple(terrain.gravity(t.slope, t.cross_slope)), stairs=terrain.stairs(t, reach), **n))
     arr = lambda k: jnp.asarray(rows[0][k] if single else [r[k] for r in rows], dtype=float)  # noqa: E731
     return Reference(**{k: arr(k) for k in Reference._fields})
 

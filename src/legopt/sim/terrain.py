@@ -1,5 +1,5 @@
-"""The ground a task runs on: flat, or a plane that rises along the task's heading by `slope` and to
-its left by `cross_slope` (task fields, degrees).
+"""The ground a task runs on: flat, a plane that rises along the task's heading by `slope` and to
+its left by `cross_slope` (task fields, degrees), or stairs ahead (`stairs_*`).
 
 Our simulator runs a task in its ground's own frame G (x along the heading in the plane, y to the
 left in it, z its normal, the origin on it), where the plane is z = 0 as the flat ground is: the
@@ -12,6 +12,16 @@ parallel to the plane: what a terrain-aligned quadruped controller keeps). Only 
 MuJoCo gets the world as it is, a turned plane under (0, 0, −g) (model/mjcf.py) with the home pose
 turned onto it; the validation loop maps its state into G (`to_ground`), so the two engines check
 that equivalence instead of assuming it.
+
+Stairs run along the heading on flat ground: `stairs_count` steps of `stairs_rise` (negative: down)
+and depth `stairs_run`, the first riser `stairs_at` ahead of the base's start (and of the front
+feet: sim/problem.py refuses it otherwise), the last tread a landing. Our simulator needs no contact
+geometry for them (a stance foot is held where it lands); the planner puts each foothold on the
+middle half of a tread, lifts the swing over the edge it crosses and raises the base, level, by the
+mean of the smoothed stairs under its front and hind hips (control/planner.py: `ground_height`,
+`on_tread`, `smooth_stairs`); MuJoCo gets one box per step (`boxes`). The tread a swing aims at is
+chosen at its lift-off and held, so over stairs the objective is piecewise smooth in the design: exact
+gradients between the designs at which a predicted foothold crosses an edge, a jump at them.
 """
 
 from __future__ import annotations
@@ -40,6 +50,66 @@ def check(where: str, slope: float, cross_slope: float) -> None:
     if tilt(slope, cross_slope) > MAX_SLOPE_DEG:
         raise ConfigError(f"{where}: slope {slope:g}° and cross_slope {cross_slope:g}° make a plane "
                           f"{tilt(slope, cross_slope):.1f}° steep, steeper than {MAX_SLOPE_DEG:g}°")
+
+
+MAX_RISE = 0.5  # m
+
+
+def check_stairs(t) -> None:
+    """Refuse stairs that are not numbers, have no depth or count, or share the task with another
+    terrain or a path that leaves the heading (they run along it)."""
+    where = f"task {t.name}"
+    for key in ("stairs_rise", "stairs_run", "stairs_at"):
+        v = getattr(t, key)
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+            raise ConfigError(f"{where}: {key} = {v!r} is not a finite number")
+    if not t.stairs_rise:
+        return
+    c = t.stairs_count
+    if isinstance(c, bool) or not isinstance(c, int) or not 1 <= c <= 50:
+        raise ConfigError(f"{where}: stairs_count = {c!r} must be a whole number in 1…50")
+    if abs(t.stairs_rise) > MAX_RISE:
+        raise ConfigError(f"{where}: stairs_rise = {t.stairs_rise:g} m is higher than ±{MAX_RISE:g} m")
+    if t.stairs_run < 0.05:
+        raise ConfigError(f"{where}: stairs_run = {t.stairs_run:g} m must be ≥ 0.05 m")
+    if t.stairs_at <= 0:
+        raise ConfigError(f"{where}: stairs_at = {t.stairs_at:g} m must be > 0 (ahead of the start)")
+    if t.slope or t.cross_slope or t.yaw_rate or t.lateral_speed:
+        raise ConfigError(f"{where}: stairs run along the heading on flat ground: give them no slope, cross_slope, "
+                          f"yaw_rate or lateral_speed")
+
+
+def stairs(t, reach: float = 0.0) -> tuple[float, float, float, float, float]:
+    """The planner's stairs row (rise, run, count, at, reach) of task t, reach the hips' half spacing
+    along the body (the base's height follows the treads under both pairs); (0, 1, 0, 0, 0) without."""
+    if not t.stairs_rise:
+        return (0.0, 1.0, 0.0, 0.0, 0.0)
+    return (float(t.stairs_rise), float(t.stairs_run), float(t.stairs_count), float(t.stairs_at), float(reach))
+
+
+def boxes(t, width: float = 4.0, landing: float = 5.0) -> list[tuple[tuple, tuple]]:
+    """MuJoCo's steps of task t: (centre, half-sizes) of one box per step above the plane. Going up the
+    plane is the start's ground and box i the tread i + 1 steps high; going down the plane is the
+    bottom, and the start's ground and every tread above it are boxes down to it."""
+    rise, run, count, at, _ = stairs(t)
+    n = int(count)
+    if n == 0:
+        return []
+    tops = [(i + 1) * rise for i in range(n)]  # tread i (the last: the landing) and its x span
+    spans = [(at + i * run, at + (i + 1) * run if i < n - 1 else at + i * run + landing) for i in range(n)]
+    if rise < 0:  # down: the start's platform and the treads above the bottom, which is the plane
+        bottom = n * rise
+        tops, spans = [0.0] + tops[:-1], [(at - landing, at)] + spans[:-1]
+    else:
+        bottom = 0.0
+    return [(((a + b) / 2, 0.0, (top + bottom) / 2), ((b - a) / 2, width / 2, (top - bottom) / 2))
+            for top, (a, b) in zip(tops, spans)]
+
+
+def plane_height(t) -> float:
+    """The height of MuJoCo's plane: 0, or the bottom of stairs going down."""
+    rise, _, count, _, _ = stairs(t)
+    return min(0.0, rise * count)
 
 
 def rotation(slope: float = 0.0, cross_slope: float = 0.0) -> np.ndarray:

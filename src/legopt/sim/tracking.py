@@ -11,8 +11,10 @@ from __future__ import annotations
 
 import math
 
+import jax.numpy as jnp
 import numpy as np
 
+from ..control import planner as pl
 from ..control.planner import GaitConfig
 from ..control.qp import converged
 from .tasks import H
@@ -56,6 +58,22 @@ def heading_error_max_deg(rec, spec, gait: GaitConfig, k0: int = 0) -> float:
     s = np.clip(tv / T, 0.0, 1.0)
     psi = spec.yaw_rate * (T * s ** 4 * (2.5 - 3 * s + s * s) + np.maximum(tv - T, 0.0))
     return float(np.degrees(np.abs(np.angle(np.exp(1j * (yaw - psi)))))[k0:].max())
+
+
+def ground_clearance(feet, stairs):
+    """Each foot's height above the ground under it, (…, N, n_feet): its height less its height at the
+    start (the flat ground it stood on) and the stairs' tread under it (control/planner.py)."""
+    feet = np.asarray(feet)
+    rise = np.asarray(pl.ground_height(feet[..., 0], jnp.asarray(stairs)) - pl.ground_height(feet[..., :1, :, 0],
+                                                                                              jnp.asarray(stairs)))
+    return feet[..., 2] - feet[..., :1, :, 2] - rise
+
+
+def pitch_reference_deg(base_ref, stairs):
+    """(N,) the base's pitch reference, degrees, at the reference positions base_ref (N, 3): zero but
+    over stairs (planner.stairs_pose)."""
+    x = jnp.asarray(np.asarray(base_ref)[:, 0])
+    return np.degrees(np.asarray(pl.stairs_pose(x, 0.0 * x, 0.0 * x, jnp.asarray(stairs))[1][0]))
 
 
 def stance_drift(rec):
@@ -107,15 +125,17 @@ def tracking(rec, problem, i: int, stride_period: float | None = None) -> dict:
     c = np.asarray(rec.contact)[..., None] > 0.5
     fric = np.maximum(np.abs(lam[..., :2]) - mu * lam[..., 2:3], 0.0).max(axis=-1)
     fric = np.where(c[..., 0], np.maximum(fric, -lam[..., 2]), 0.0)
-    feet_z = np.asarray(rec.feet_pos)[..., 2]
-    above = feet_z - feet_z[0]  # height of each foot above the ground it stood on
+    feet = np.asarray(rec.feet_pos)
+    stairs = np.asarray(problem.refs.stairs)[i]
+    above = ground_clearance(feet, stairs)  # height of each foot above the ground under it
+    rp = roll_pitch_deg(q) - np.stack([0.0 * q[:, 0], pitch_reference_deg(rec.base_ref, stairs)], axis=-1)
     figures = {
         "finite": bool(np.isfinite(q).all() and np.isfinite(tau).all()),
         # a stance foot off the ground, and a swing foot below it
         "stance_height_error_max_m": float(np.abs(np.where(c[..., 0], above, 0.0)).max()),
         "swing_penetration_max_m": float(np.maximum(np.where(c[..., 0], 0.0, -above), 0.0).max()),
         "height_error_max_m": float(np.abs(q[k0:, 2] - np.asarray(rec.base_ref[k0:, 2])).max()),
-        "roll_pitch_max_deg": float(np.abs(roll_pitch_deg(q)).max()),
+        "roll_pitch_max_deg": float(np.abs(rp).max()),  # from the reference's (level but over stairs)
         "stance_drift_max_m": stance_drift(rec),
         "loop_residual_max_m": float(np.asarray(rec.loop_residual).max()),
         "loop_condition_max": float(np.asarray(rec.loop_cond).max(initial=0.0)),

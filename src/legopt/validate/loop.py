@@ -176,7 +176,7 @@ def validate(problem: Problem, p, task=0, settings: Settings = Settings(), pertu
     topo = robot.topology
     ground = (spec.slope, spec.cross_slope)  # the world's plane; the controller runs in its frame (sim/terrain.py)
     R = terrain.rotation(*ground)
-    m = load_model(export_design(robot, p, *ground), s.dt, s.integrator, s.tuning)
+    m = load_model(export_design(robot, p, spec), s.dt, s.integrator, s.tuning)
     d = mujoco.MjData(m)
     if scenario is not None:
         sc.apply(m, d, scenario, robot, p)
@@ -342,8 +342,10 @@ def _tracking(tr: Record, problem: Problem, tau_lim, foot_radius: float, stride_
         "grf_swing_max_N": float(np.linalg.norm(tr.grf, axis=-1)[~stance].max(initial=0.0)),
         "qp_failures": int(bad.sum()),
         "time_offset_max_s": float(np.abs(tr.time_engine - tr.t).max()),
-        # how deep the foot spheres sink into the soft ground (site = sphere centre)
-        "foot_penetration_max_m": float(np.maximum(foot_radius - tr.feet_pos[..., 2], 0.0).max()),
+        # how deep the foot spheres sink into the soft ground (site = sphere centre) or the tread under them
+        "foot_penetration_max_m": float(np.maximum(foot_radius - tr.feet_pos[..., 2] + np.asarray(
+            pl.ground_height(jnp.asarray(tr.feet_pos[..., 0]), jnp.asarray(terrain.stairs(problem.tasks[0])))),
+            0.0).max()),
     })
     return out
 

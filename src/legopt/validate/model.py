@@ -67,8 +67,7 @@ def load_model(xml: str, dt: float, integrator: str, tuning: ModelTuning = Model
     m = mujoco.MjModel.from_xml_string(xml)
     m.opt.timestep = dt
     m.opt.integrator = INTEGRATORS[integrator]
-    ground = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, "ground")
-    for g in [*foot_geoms(m), ground]:
+    for g in [*foot_geoms(m), *ground_geoms(m)]:
         if tuning.foot_solref is not None:
             m.geom_solref[g] = tuning.foot_solref
         if tuning.foot_solimp is not None:
@@ -85,10 +84,15 @@ def load_model(xml: str, dt: float, integrator: str, tuning: ModelTuning = Model
     return m
 
 
+def ground_geoms(m) -> list[int]:
+    """The ground: the plane and the stairs' boxes (mjcf.py names them ground, ground_step_i)."""
+    return [g for g in range(m.ngeom) if (mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, g) or "").startswith("ground")]
+
+
 def foot_geoms(m) -> list[int]:
     """Foot sphere geoms: every geom that can collide, except the ground (mjcf.py's convention)."""
-    ground = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, "ground")
-    return [g for g in range(m.ngeom) if g != ground and (m.geom_contype[g] or m.geom_conaffinity[g])]
+    ground = set(ground_geoms(m))
+    return [g for g in range(m.ngeom) if g not in ground and (m.geom_contype[g] or m.geom_conaffinity[g])]
 
 
 def actuator_map(m, topo) -> np.ndarray:
