@@ -149,8 +149,9 @@ def test_simulate_cli_writes_mujoco_convention_npz(tmp_path, capsys):
     # 120 steps: the horizon of test_qp_failure's rollout, compiled once
     assert main(["simulate", "--robot", "dog-v3", "--task", "stand", "--steps", "120", "--save", str(out)]) == 0
     d = np.load(out)
-    assert set(d.files) == {"t", "q", "u", "tau", "lam", "contact"}
+    assert set(d.files) == {"t", "q", "u", "tau", "lam", "contact", "feet_pos"}
     assert d["q"].shape == (120, 27) and d["u"].shape == (120, 26) and d["tau"].shape == (120, 12)
+    assert d["feet_pos"].shape == (120, 4, 3)
     assert np.allclose(np.linalg.norm(d["q"][:, 3:7], axis=1), 1.0)  # qpos quaternion (w, x, y, z)
     assert (tmp_path / "traj.png").stat().st_size > 10_000
 

@@ -192,20 +192,22 @@ def test_zoo_on_stairs_in_both_engines(robot, rise, run, tmp_path, capsys):
 
 
 def test_gradient_over_risers_is_exact():
-    """d(SMAV, PQ, PZR)/dp on three low steps up and down just ahead of the front feet (Dog V3 at
-    paper:V3-SMAV, tests/test_gradients.py's reduced horizon, in which the front feet climb them) equals
-    central differences. Over stairs the objective is piecewise smooth: the tread a swing aims at is
+    """d(SMAV, PQ, PZR)/dp on three low steps (3 cm, 0.15 m treads) up and down just ahead of the front
+    feet (Dog V3 at paper:V3-SMAV, tests/test_gradients.py's reduced horizon, in which the front feet
+    climb them, tracked) equals central differences. Over stairs the objective is piecewise smooth: the tread a swing aims at is
     chosen at lift-off (where the predicted foothold lies) and held, so a design whose foothold crosses
     an edge jumps to the next tread; between such jumps (here: no probe of FD_STEP and 2 FD_STEP
     crosses one) the gradient is exact."""
     from test_gradients import SHORT, check_against_fd, setup
 
-    tasks = tuple(tk.Task(n, None, 0.5, "trot", 1.0, stairs_rise=r, stairs_run=0.1, stairs_count=3, stairs_at=0.33)
+    tasks = tuple(tk.Task(n, None, 0.5, "trot", 1.0, stairs_rise=r, stairs_run=0.15, stairs_count=3, stairs_at=0.4)
                   for n, r in (("up", 0.03), ("down", -0.03)))
     spec = type(SHORT)(steps=SHORT.steps, gait=SHORT.gait, tasks=tasks)
     robot, p, f = setup("dog-v3", "paper:V3-SMAV", spec)
     pb = spec.problem(robot)
-    tr = evaluate(pb, p)["trajectories"]
+    res = evaluate(pb, p)
+    assert all(r["status"] == "tracked" for r in res["tasks"].values()), res["tasks"]
+    tr = res["trajectories"]
     on = np.abs(np.asarray(pl.ground_height(tr.feet_pos[..., 0], pb.refs.stairs[:, None, None, :])))
     assert ((on * (np.asarray(tr.contact) > 0.5)).max(axis=(1, 2)) >= 0.03 - 1e-12).all()  # feet up (down) them
     J = np.asarray(jax.jit(jax.jacfwd(f))(jnp.asarray(p)))
