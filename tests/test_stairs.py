@@ -174,10 +174,11 @@ def _walked_the_stairs(q, feet, contact, stairs, tol):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("robot, rise, run", [("go2", 0.035, 0.25), ("solo12", 0.025, 0.2)])
+@pytest.mark.parametrize("robot, rise, run", [("go2", 0.128, 0.25), ("solo12", 0.05, 0.15)])
 def test_zoo_on_stairs_in_both_engines(robot, rise, run, tmp_path, capsys):
-    """Go2 and Solo-12 up and down three steps at their scale (docs/results.md), the whole horizon, in both
-    engines: tracked, on their treads."""
+    """The Go2 up and down three steps of 0.3 × its leg length (tasks/go2-stairs.toml's), Solo-12 of a
+    fifth of its stance height (docs/results.md), the whole horizon, in both engines: tracked, on their
+    treads (the Go2 pitched 33° nose up or down by them)."""
     f = tmp_path / "stairs.toml"
     f.write_text("".join(f'[[task]]\nname = "{n}"\ngait = "trot"\nspeed = 0.3\nstairs_rise = {r}\n'
                          f'stairs_run = {run}\nstairs_count = 3\nstairs_at = 0.3\n' for n, r in (("up", rise), ("down", -rise))))
@@ -212,3 +213,18 @@ def test_gradient_over_risers_is_exact():
     assert ((on * (np.asarray(tr.contact) > 0.5)).max(axis=(1, 2)) >= 0.03 - 1e-12).all()  # feet up (down) them
     J = np.asarray(jax.jit(jax.jacfwd(f))(jnp.asarray(p)))
     check_against_fd(J, jax.jit(f), p, FD_STEP)
+
+
+def test_a_fall_is_a_pitch_away_from_the_stairs():
+    """MuJoCo's fall check takes the pitch from the reference's: a base 32° nose up on stairs that pitch
+    it 30° stands; on the flat, or 31° off the stairs' pitch, it fell."""
+    from legopt.validate.loop import FallCriteria, _fall_check
+
+    th = np.radians(-32.0)  # nose up: a negative rotation about y
+    q = np.zeros(19)
+    q[2], q[3:7] = 0.5, [np.cos(th / 2), 0.0, np.sin(th / 2), 0.0]
+    diag = {"base_ref": np.array([0.0, 0.0, 0.5]), "qp_primal": 0.0}
+    tau, crit = np.zeros(12), FallCriteria()
+    assert _fall_check(q, diag, tau, 1.0, crit, pitch_ref=-30.0) is None
+    assert "pitch -32.0° beyond ±30°" in _fall_check(q, diag, tau, 1.0, crit)
+    assert "pitch 31.0° from the stairs' -63.0° beyond" in _fall_check(q, diag, tau, 1.0, crit, pitch_ref=-63.0)

@@ -206,6 +206,10 @@ def validate(problem: Problem, p, task=0, settings: Settings = Settings(), pertu
     coulomb = None if drv is None or not np.any(np.asarray(drv.friction)) else np.asarray(drv.friction)
     bounds = jax.jit(partial(torque_bounds, topo, ctrl.geom))  # one compiled call a step, not a dozen eager ops
 
+    stairs = jnp.asarray(np.asarray(problem.refs.stairs)[0])
+    pitch_ref = None  # over stairs the base pitches with them: a fall is a pitch away from the reference's
+    if float(stairs[2]) > 0:
+        pitch_ref = jax.jit(lambda x: jnp.degrees(pl.stairs_pose(x, 0.0 * x, 0.0 * x, stairs)[1][0]))
     rows: list[Record] = []
     delayed: list[np.ndarray] = []
     fell, fall_time, cause = False, None, None
@@ -223,7 +227,7 @@ def validate(problem: Problem, p, task=0, settings: Settings = Settings(), pertu
             break
         tau, ps, diag = _control(ctrl, jnp.asarray(q), jnp.asarray(u), t, ps, consistent=s.loop_consistent_state)
         tau, diag = np.asarray(tau), {kk: np.asarray(v) for kk, v in diag.items()}
-        why = _fall_check(q, diag, tau, t, s.fall)
+        why = _fall_check(q, diag, tau, t, s.fall, float(pitch_ref(diag["base_ref"][0])) if pitch_ref else 0.0)
         if why:
             fell, fall_time, cause = True, t, why
             break
@@ -293,16 +297,19 @@ def _singularity_note(tr: Record, loop_names) -> str:
     return f"; before it, loop {loop_names[j]} passed near its singular pose (κ = {kap[k, j]:.0f} at t = {tr.t[k]:.3f} s)"
 
 
-def _fall_check(q, diag, tau, t, fall: FallCriteria) -> str | None:
-    """A human-readable reason if the measured state or the controller says the robot fell."""
+def _fall_check(q, diag, tau, t, fall: FallCriteria, pitch_ref: float = 0.0) -> str | None:
+    """A human-readable reason if the measured state or the controller says the robot fell (roll and
+    pitch from the reference's: level, but over stairs pitch_ref degrees)."""
     z, zr = q[2], float(diag["base_ref"][2])
     tol = fall.height_tol if t >= fall.settle - 1e-9 else fall.height_tol_early
     if abs(z - zr) > tol:
         return f"base height {z:.3f} m left {zr:.3f} ± {tol:.2f} m at t = {t:.3f} s"
-    rp = roll_pitch_deg(q[None])[0]
+    rp = roll_pitch_deg(q[None])[0] - np.array([0.0, pitch_ref])
     if np.abs(rp).max() > fall.roll_pitch_max_deg:
         which = "roll" if abs(rp[0]) >= abs(rp[1]) else "pitch"
-        return f"{which} {rp[0] if which == 'roll' else rp[1]:.1f}° beyond ±{fall.roll_pitch_max_deg:g}° at t = {t:.3f} s"
+        off = "" if which == "roll" or not pitch_ref else f" from the stairs' {pitch_ref:.1f}°"
+        return (f"{which} {rp[0] if which == 'roll' else rp[1]:.1f}°{off} beyond ±{fall.roll_pitch_max_deg:g}° "
+                f"at t = {t:.3f} s")
     if not np.isfinite(tau).all():
         return f"controller returned non-finite torques at t = {t:.3f} s"
     pr = float(diag["qp_primal"])
