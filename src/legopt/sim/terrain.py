@@ -19,12 +19,12 @@ feet: sim/problem.py refuses it otherwise), the last tread a landing. Our simula
 geometry for them (a stance foot is held where it lands); the planner puts each foothold on the
 middle half of a tread, lifts the swing over the edge it crosses, and raises the base by the mean and
 pitches it by the slope of the smoothed stairs under its front and hind hips (control/planner.py:
-`ground_height`, `on_tread`, `stairs_pose`; treads much shorter than the body make that pitch swing
-with every riser a hip crosses: on 0.1 m treads at 0.5 m/s, tests/test_stairs.py's reduced horizon, Dog
-V3's climb diverges, on 0.15 m it
-tracks); MuJoCo gets one box per step (`boxes`). The tread a swing aims at is
-chosen at its lift-off and held, so over stairs the objective is piecewise smooth in the design: exact
-gradients between the designs at which a predicted foothold crosses an edge, a jump at them.
+`ground_height`, `on_tread`, `stairs_pose`); MuJoCo gets one box per step (`boxes`). Treads much
+shorter than the body make that pitch swing with every riser a hip crosses (on 0.1 m treads at
+0.5 m/s, tests/test_stairs.py's reduced horizon, Dog V3's climb diverges; on 0.15 m it tracks). The
+tread a swing aims at is chosen at its lift-off and held, so over stairs the objective is piecewise
+smooth in the design: exact gradients between the designs at which a predicted foothold crosses an
+edge, a jump at them.
 """
 
 from __future__ import annotations
