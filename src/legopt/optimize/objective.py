@@ -186,8 +186,8 @@ def batch_losses(problem: Problem, barrier: Barrier, P, guesses):
 def stance_height_error(trajs, stairs):
     """Worst height of a stance foot off the ground under it (all tasks and steps), m: its height at the
     start (the flat ground it stood on) and the tread of the task's stairs under it (stairs (T, 4))."""
-    f = trajs.feet_pos
-    step = jax.vmap(lambda x, s: pl.ground_height(x, s) - pl.ground_height(x[:1], s))(f[..., 0], stairs)
+    f, s = trajs.feet_pos, stairs[:, None, None, :]  # (T, N, n_feet, 3); each task's row over its steps and feet
+    step = pl.ground_height(f[..., 0], s) - pl.ground_height(f[..., :1, :, 0], s)
     return jnp.max(jnp.where(trajs.contact > 0.5, jnp.abs(f[..., 2] - f[..., :1, :, 2] - step), 0.0))
 
 
