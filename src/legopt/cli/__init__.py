@@ -72,6 +72,7 @@ def build_parser() -> argparse.ArgumentParser:
     from ..optimize.config import METHODS
     from ..optimize.objective import MODES
     from ..sim import tasks as tk
+    from ..sim.problem import ROBUST
     from . import commands as c
     from . import show
 
@@ -106,6 +107,18 @@ def build_parser() -> argparse.ArgumentParser:
                        help="control parameters appended to the design's (sim/control.py), e.g. "
                             "stride_period,swing_height,raibert_gain; a design file may set their values")
 
+    def worlds(p):
+        p.add_argument("--scenarios", default=None, metavar="standard|NAME,…",
+                       help="roll each task out in these disturbed worlds too (sim/scenarios.py: pushes, payloads, "
+                            "friction, the trunk's mass, control delay; our simulator, rigid contacts): the standard "
+                            "twenty or those named")
+        p.add_argument("--robust", default=None, choices=ROBUST,
+                       help="how the objective takes the scenarios: their mean (default) or a smooth worst case")
+        p.add_argument("--slip-weight", type=_positive, default=None,
+                       help="penalise stance forces outside a scenario's friction cone (and feet that pull): this × "
+                            "the metric's scale × the time mean of the squared excess over the robot's weight "
+                            "(default 0)")
+
     def one_task(p, extra=()):
         p.add_argument("--task", default=None, help=f"a task of Table I ({tasks}{', all' if extra else ''}) or of the "
                                                      "--tasks file (default: nominal-trot, or the file's first)")
@@ -133,6 +146,7 @@ def build_parser() -> argparse.ArgumentParser:
     steps(p)
     task_list(p)
     control(p)
+    worlds(p)
     p = command("gradient", c.gradient, show.gradient, "the design objective and its exact gradient")
     p.add_argument("--metric", default="smav", choices=metrics)
     p.add_argument("--mode", default="reverse", choices=list(MODES))
@@ -141,6 +155,7 @@ def build_parser() -> argparse.ArgumentParser:
     control(p)
     p.add_argument("--fix", type=_names, default=(), help="comma-separated parameters held fixed, e.g. a2,xi")
     p.add_argument("--fd-step", type=_positive, default=None, help="finite-difference step (m or rad; default 1e-5)")
+    worlds(p)
 
     # optimize: options default to None, so that --resume can tell which ones were given
     p = command("optimize", c.optimize, show.optimize,
@@ -153,6 +168,7 @@ def build_parser() -> argparse.ArgumentParser:
     steps(p, None)
     task_list(p)
     control(p)
+    worlds(p)
     p.add_argument("--max-iter", type=_count, default=None, help="default 40")
     p.add_argument("--mode", default=None, choices=list(MODES), help="gradient mode (default reverse)")
     p.add_argument("--task-workers", type=_count, default=None,

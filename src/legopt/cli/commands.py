@@ -55,6 +55,11 @@ def _problem(args, tasks, steps=None):
 
     design = _design(args, tasks)
     pb = problem(design.robot, tasks, args.steps if steps is None else steps)
+    if getattr(args, "scenarios", None) and args.command in ("evaluate", "gradient"):  # our simulator's worlds
+        pb = pb.with_scenarios(args.scenarios, robust=args.robust or "mean", slip_weight=args.slip_weight or 0.0)
+    elif getattr(args, "robust", None) or getattr(args, "slip_weight", None):
+        raise ConfigError("--robust and --slip-weight say how the objective takes the scenarios: give --scenarios "
+                          "with them")
     why = pb.horizon_warning
     return design, pb, [why] if why else []
 
@@ -269,6 +274,12 @@ def gradient(args, outputs: Outputs) -> dict:
     return out
 
 
+def _read_scenarios(given):
+    from ..sim.scenarios import read
+
+    return read(given)
+
+
 def _resume_conflicts(args, cfg) -> list[str]:
     from ..optimize.run_file import initial_design
 
@@ -277,13 +288,17 @@ def _resume_conflicts(args, cfg) -> list[str]:
               "--tasks": tuple(cfg.spec.tasks), "--fix": tuple(sorted(cfg.fixed)), "--control": tuple(cfg.robot.control),
               "--max-iter": cfg.options.max_iter, "--mode": cfg.options.mode,
               "--task-workers": cfg.options.task_workers, "--method": cfg.options.method,
-              "--generations": cfg.options.generations, "--sigma": cfg.options.sigma}
+              "--generations": cfg.options.generations, "--sigma": cfg.options.sigma,
+              "--scenarios": tuple(cfg.spec.scenarios), "--robust": cfg.spec.robust if cfg.spec.scenarios else None,
+              "--slip-weight": cfg.spec.slip_weight}
     given = {"--robot": None if args.robot is None else get_robot(args.robot).name, "--metric": args.metric,
              "--steps": args.steps, "--tasks": None if args.tasks is None else tk.task_set(args.tasks),
              "--fix": None if args.fix is None else tuple(sorted(args.fix)), "--max-iter": args.max_iter,
              "--control": None if args.control is None else tuple(args.control),
              "--mode": args.mode, "--task-workers": args.task_workers, "--method": args.method,
-             "--generations": args.generations, "--sigma": args.sigma}
+             "--generations": args.generations, "--sigma": args.sigma,
+             "--scenarios": None if args.scenarios is None else _read_scenarios(args.scenarios),
+             "--robust": args.robust, "--slip-weight": args.slip_weight}
     out = [f"{k} {_show(v)} (the run has {_show(stored[k])})" for k, v in given.items()
            if v is not None and v != stored[k]]
     if args.init is not None:
@@ -294,7 +309,9 @@ def _resume_conflicts(args, cfg) -> list[str]:
 
 
 def _show(v) -> str:
-    return ",".join(tk.names(v)) if isinstance(v, tuple) else str(v)
+    if isinstance(v, tuple):
+        return ",".join(x if isinstance(x, str) else x.name for x in v)  # names, Tasks or Scenarios
+    return str(v)
 
 
 def _run_file(args) -> dict:
@@ -302,7 +319,8 @@ def _run_file(args) -> dict:
     from ..optimize.run_file import read_run_file
 
     file = read_run_file(args.config) if args.config else {}
-    for key in ("robot", "metric", "init", "fix", "tasks", "control", "steps", "out"):
+    for key in ("robot", "metric", "init", "fix", "tasks", "control", "steps", "out", "scenarios", "robust",
+                "slip_weight"):
         if getattr(args, key) is None:
             setattr(args, key, file.get(key))
     if args.out is None:
@@ -312,7 +330,11 @@ def _run_file(args) -> dict:
                        ("method", args.method), ("generations", args.generations), ("sigma", args.sigma)):
         if value is not None:
             options[key] = value
-    return {"options": options, "weights": file.get("weights"), "barrier": file.get("barrier") or {}}
+    if (args.robust is not None or args.slip_weight is not None) and not args.scenarios:
+        raise ConfigError("--robust and --slip-weight say how the objective takes the scenarios: give --scenarios "
+                          "with them")
+    return {"options": options, "weights": file.get("weights"), "barrier": file.get("barrier") or {},
+            "robust_temperature": file.get("robust_temperature")}
 
 
 def optimize(args, outputs: Outputs) -> dict:
@@ -338,7 +360,8 @@ def optimize(args, outputs: Outputs) -> dict:
                            f"{'; '.join(conflicts)}: drop them, or start a new run with another --out")
         return run.optimize(store, progress)
     out = outputs.folder(args.out, "--out")
-    cfg = resolve({**extra, **{k: getattr(args, k) for k in ("robot", "metric", "init", "fix", "tasks", "control", "steps")}})
+    cfg = resolve({**extra, **{k: getattr(args, k) for k in ("robot", "metric", "init", "fix", "tasks", "control", "steps",
+                                                             "scenarios", "robust", "slip_weight")}})
     spec = cfg.spec
     run.check(cfg)  # refusals first: a refused run prints one line and nothing else
     progress(f"optimizing {cfg.robot.name} ({cfg.init_name or 'defaults'}) for {spec.metric.upper()}, "

@@ -108,6 +108,19 @@ def evaluate(d: dict):
     w = d["weighted"]
     print("  weighted: " + ", ".join(f"{m.label} {mt.text(k, w.get(k))}{' ' + m.unit if m.unit != '1' else ''}"
                                      for k, m in ((k, mt.METRICS[k]) for k in shown)))
+    if "scenarios" in d:  # our simulator's disturbed worlds (sim/scenarios.py)
+        print(f"in {len(d['scenarios'])} scenarios (rigid contacts: a stance foot that needs more friction than the "
+              f"ground's, or pulls, would slip or lift):")
+        for name, s in d["scenarios"].items():
+            w = s["weighted"]
+            bad = [f"{t} {r['status']}" for t, r in s["tasks"].items() if r["status"] != "tracked"]
+            bad += [f"{t} slips (needs μ {r['friction_demand']:.2f})" if r["friction_demand"] is not None else
+                    f"{t} lifts a stance foot" for t, r in s["tasks"].items() if r["slips"]]
+            print(f"  {name:22s} " + ", ".join(f"{mt.METRICS[k].label} {mt.text(k, w.get(k))}" for k in shown)
+                  + (f"   ({'; '.join(bad)})" if bad else ""))
+        r = d["robust"]
+        print(f"  {r['mode']} over the scenarios: " + ", ".join(f"{mt.METRICS[k].label} {mt.text(k, r['weighted'].get(k))}"
+                                                             for k in shown))
 
 
 def gradient(d: dict):

@@ -38,7 +38,8 @@ class Outcome(NamedTuple):
 def _summary(rec: dict) -> dict:
     aux = rec.get("aux", {})
     return {"params": rec["params"], "L": rec["L"],
-            **{k: aux.get(k) for k in (*mt.METRICS, "barrier", "cond_max")}}
+            **{k: aux.get(k) for k in (*mt.METRICS, "barrier", "cond_max")},
+            **{k: aux[k] for k in ("slip", "friction_excess_max") if k in aux}}  # with scenarios
 
 
 def projected_gradient(z, gz):

@@ -41,10 +41,12 @@ from ..control.qp import converged
 from ..control.wbc import WBCConfig
 from ..designs.base import Robot
 from ..errors import ConfigError, DesignError
+from ..model.dynamics import GRAVITY
+from ..sim import scenarios as sc
 from ..sim import tasks as tk
 from ..sim.evaluate import context
 from ..sim.initial_state import initial_state, solve_initial_state
-from ..sim.problem import Problem, problem
+from ..sim.problem import Problem, Robust, problem
 from ..sim.rollout import check_horizon, simulate, simulate_all
 
 MODES = ("forward", "reverse", "fd")
@@ -75,9 +77,18 @@ class ObjectiveSpec:
     barrier_delta: float = 1e-3  # relaxation width δ of the log-barrier, in units of 1/κ
     wbc: WBCConfig = field(default_factory=WBCConfig)
     gait: pl.GaitConfig | None = None  # None: the robot's (sim.tasks.gait_for: Table I's at the dogs' scale)
+    # Scenarios (sim/scenarios.py): names of the standard set or Scenarios (dicts read as such), each task
+    # rolled out in each; () the nominal world alone. L takes their weighted mean or smooth worst case.
+    scenarios: tuple = ()
+    scenario_weights: tuple[float, ...] | None = None
+    robust: str = "mean"
+    robust_temperature: float = 0.05
+    slip_weight: float = 0.0  # × the metric's scale × the scenarios' slip penalty (sim/scenarios.slip_penalty)
 
     def __post_init__(self):
         mt.metric(self.metric)
+        object.__setattr__(self, "scenarios", sc.read(self.scenarios))
+        Robust(self.robust, self.robust_temperature, slip_weight=self.slip_weight)  # checked
         items = tuple(tk.Task(**t) if isinstance(t, dict) else t for t in self.tasks)
         object.__setattr__(self, "tasks", items)
         tk.tasks(self.tasks)
@@ -102,7 +113,11 @@ class ObjectiveSpec:
     def problem(self, robot: Robot) -> Problem:
         """The Problem this spec poses for `robot` (its tasks at the robot's scale, weights, horizon,
         gait and controller)."""
-        return problem(robot, self.tasks, self.steps, self.weights, self.gait, self.wbc)
+        pb = problem(robot, self.tasks, self.steps, self.weights, self.gait, self.wbc)
+        if not self.scenarios:
+            return pb
+        return pb.with_scenarios(self.scenarios, self.scenario_weights, self.robust, self.robust_temperature,
+                                 self.slip_weight)
 
     @property
     def condition_barrier(self) -> Barrier:
@@ -137,11 +152,18 @@ def design_losses(problem: Problem, barrier: Barrier, p, guess, s0: bool = True)
 
 
 def losses_of(problem: Problem, barrier: Barrier, trajs, p):
-    """design_losses from the rollouts of the problem's tasks (Record fields with a leading task axis)."""
+    """design_losses from the rollouts of the problem's tasks (Record fields with a leading task axis;
+    with scenarios, task-major rows of each task in each scenario, which `robust` folds per task)."""
     topo = problem.robot.topology
     names = tuple(mt.METRICS)
     ctx = context(problem, p)
     per_task = jax.vmap(lambda tr: jnp.stack([mt.METRICS[n].value(tr, ctx) for n in names]))(trajs)
+    stairs = problem.refs.stairs
+    if problem.disturbances is not None:
+        T, S = len(problem.tasks), problem.n_scenarios
+        per_task = sc.aggregate(per_task.reshape(T, S, -1), problem.scenario_weights, _senses(),
+                                problem.robust.mode, problem.robust.temperature)
+        stairs = jnp.repeat(stairs, S, axis=0)
     weighted = mt.weighted(mt.shares(problem.weights, problem.moving), per_task)  # one entry per metric
     cond = jnp.zeros(())
     if barrier.on and topo.loops:
@@ -154,8 +176,17 @@ def losses_of(problem: Problem, barrier: Barrier, trajs, p):
            # and one the controller did not carry out: chains that opened, a stance foot off the ground
            "loop_residual_max": jnp.max(trajs.loop_residual),
            "joint_range_violation_max": jnp.max(trajs.range_violation),
-           "stance_height_error_max": stance_height_error(trajs, problem.refs.stairs)}
-    return _senses() * weighted + _scales() * cond, aux
+           "stance_height_error_max": stance_height_error(trajs, stairs)}
+    slip = jnp.zeros(())
+    if problem.disturbances is not None:  # and where a scenario's stance feet would slip or pull on the ground
+        T, S = len(problem.tasks), problem.n_scenarios
+        mu = jnp.tile(problem.disturbances.friction, T)
+        aux["friction_excess_max"] = jnp.max(sc.friction_demand(trajs.grf, trajs.contact) - mu)
+        per_row = jax.vmap(sc.slip_penalty, (0, 0, 0, None))(trajs.grf, trajs.contact, mu, ctx.mass * GRAVITY)
+        slip = problem.weights @ (per_row.reshape(T, S) @ problem.scenario_weights) / jnp.sum(problem.weights)
+        aux["slip"] = slip
+        slip = problem.robust.slip_weight * slip
+    return _senses() * weighted + _scales() * (cond + slip), aux
 
 
 def _senses():
@@ -174,12 +205,18 @@ def batch_losses(problem: Problem, barrier: Barrier, P, guesses):
     on jax 0.10; issue 19), and one axis is what batches best anyway.
     """
     B, T = P.shape[0], len(problem.tasks)
-    check_horizon(problem.robot.topology, problem.steps, B * T)
+    S = problem.n_scenarios or 1  # with scenarios, each (design, task) pair in each: B·T·S rows
+    check_horizon(problem.robot.topology, problem.steps, B * T * S)
     refs = jax.vmap(problem.reference)(P)  # (B, T, …): p sets control numbers
-    flat_refs = jax.tree_util.tree_map(lambda a: a.reshape(B * T, *a.shape[2:]), refs)  # pair i = (design i // T, task i % T)
-    trajs = jax.vmap(lambda p, g, ref: simulate(problem, p, g, ref))(
-        jnp.repeat(P, T, axis=0), jnp.repeat(guesses, T, axis=0), flat_refs)
-    per_design = jax.tree_util.tree_map(lambda a: a.reshape(B, T, *a.shape[1:]), trajs)
+    flat_refs = jax.tree_util.tree_map(lambda a: jnp.repeat(a.reshape(B * T, *a.shape[2:]), S, axis=0), refs)
+    # row i = (design i // (T·S), task i // S % T, scenario i % S)
+    rows = (jnp.repeat(P, T * S, axis=0), jnp.repeat(guesses, T * S, axis=0), flat_refs)
+    if problem.disturbances is None:
+        trajs = jax.vmap(lambda p, g, ref: simulate(problem, p, g, ref))(*rows)
+    else:
+        worlds = jax.tree_util.tree_map(lambda a: jnp.tile(a, (B * T,) + (1,) * (a.ndim - 1)), problem.disturbances)
+        trajs = jax.vmap(lambda p, g, ref, w: simulate(problem, p, g, ref, None, w))(*rows, worlds)
+    per_design = jax.tree_util.tree_map(lambda a: a.reshape(B, T * S, *a.shape[1:]), trajs)
     return jax.vmap(lambda tr, p: losses_of(problem, barrier, tr, p))(per_design, P)
 
 
@@ -362,7 +399,7 @@ class Objective:
         P, G = np.stack([r[0] for r in rows]), np.stack([r[1] for r in rows])
         # At most MAX_ROLLOUTS (design, task) pairs a call (XLA:CPU deadlocks on large ones: see MAX_ROLLOUTS);
         # a longer batch goes in chunks of one size (the last padded), so it compiles once.
-        T = len(self.problem.tasks)
+        T = len(self.problem.tasks) * (self.problem.n_scenarios or 1)  # rollouts per design
         size = len(X) if len(X) * T <= MAX_ROLLOUTS else max(1, MAX_ROLLOUTS // T)
         parts = []
         for i in range(0, len(X), size):

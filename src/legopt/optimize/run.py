@@ -39,6 +39,10 @@ def check(cfg: RunConfig, objective=None):
     if cfg.options.method != "lbfgs" and len(obj.free) < 2:  # the cma package samples 2 or more dimensions
         raise OptimizationError(f"--method {cfg.options.method} needs 2 or more free parameters, and {cfg.robot.name} "
                                 f"has {len(obj.free)} ({', '.join(obj.free)}): use --method lbfgs")
+    if cfg.spec.scenarios and cfg.options.task_workers > 1:
+        raise OptimizationError(f"--task-workers {cfg.options.task_workers} shares an evaluation's tasks, and the "
+                                f"{len(cfg.spec.scenarios)} scenarios' slip penalty and worst case are taken over all "
+                                f"of them: run with scenarios on one process (--task-workers 1)")
     why = horizon_problem(cfg.spec.tasks, cfg.spec.steps, cfg.spec.gait or gait_for(cfg.robot), robot=cfg.robot)
     if why:
         raise OptimizationError(f"{why}; optimize over more steps, or over --tasks stand")

@@ -20,6 +20,14 @@
     on = true
     threshold = 50.0
 
+    scenarios = ["nominal", "latency-1"]  # every task in each (sim/scenarios.py): names of the standard set,
+    robust = "worst"                      # and/or [[scenario]] tables (name, push, payload, …); L takes their
+    robust_temperature = 0.05             # mean (default) or smooth worst case, and penalises
+    slip_weight = 100.0                   # stance forces outside a scenario's friction cone
+    [[scenario]]
+    name = "shove"
+    push = [1.0, 0.5, 90.0]            # time s, Δv m/s, direction deg
+
 Every key is checked (an unknown one is named, with the valid ones); an option given on the
 command line wins over the file. The run folder's config.json is the resolved configuration.
 """
@@ -39,7 +47,8 @@ from .config import Options, RunConfig
 from .objective import ObjectiveSpec
 
 TOP = {"robot": str, "metric": str, "init": str, "fix": list, "tasks": (list, str), "control": list, "steps": int,
-       "out": str, "weights": dict, "optimizer": dict, "barrier": dict}
+       "out": str, "weights": dict, "optimizer": dict, "barrier": dict, "scenarios": list, "scenario": list,
+       "robust": str, "robust_temperature": float, "slip_weight": float}
 BARRIER = {"on": ("barrier", bool), "threshold": ("cond_threshold", float), "max": ("cond_max", float),
            "weight": ("barrier_weight", float), "delta": ("barrier_delta", float)}
 
@@ -110,7 +119,22 @@ def parse(data: dict, here: Path, where: str, keys=TOP) -> dict:
     bar = data.get("barrier", {})
     _unknown(bar, BARRIER, f"{where}: [barrier]")
     out["barrier"] = {BARRIER[k][0]: _typed(v, BARRIER[k][1], f"{where}: barrier.{k}") for k, v in bar.items()}
+    given = [_typed(x, str, f"{where}: scenarios entry") for x in data.get("scenarios", [])] \
+        + [_typed(x, dict, f"{where}: [[scenario]]") for x in data.get("scenario", [])]
+    out["scenarios"] = _scenarios(given, where) if given else None
+    out["robust"] = data.get("robust")
+    out["robust_temperature"] = data.get("robust_temperature")
+    out["slip_weight"] = data.get("slip_weight")
     return out
+
+
+def _scenarios(given, where):
+    from ..sim.scenarios import read
+
+    try:
+        return read(given)
+    except ConfigError as e:
+        raise ConfigError(f"{where}: {e}") from None
 
 
 def initial_design(robot, init):
@@ -146,9 +170,10 @@ def resolve(entries: dict) -> RunConfig:
 
     robot = get_robot(entries.get("robot") or DEFAULT_ROBOT)
     tasks = tk.task_set(entries.get("tasks"))
+    robust = {k: entries[k] for k in ("robust", "robust_temperature", "slip_weight") if entries.get(k) is not None}
     spec = ObjectiveSpec(metric=entries.get("metric") or "smav", steps=tk.horizon(tasks, entries.get("steps")),
                          tasks=tasks, weights=_weights(entries.get("weights"), tasks), gait=tk.gait_for(robot),
-                         **(entries.get("barrier") or {}))
+                         scenarios=entries.get("scenarios") or (), **robust, **(entries.get("barrier") or {}))
     robot = with_control(robot, entries.get("control") or (), spec.tasks, spec.gait, spec.wbc)
     p0, init_name = initial_design(robot, entries.get("init"))
     options = Options(**(entries.get("options") or {}))

@@ -15,6 +15,7 @@ derivatives are exact.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import os
 from dataclasses import dataclass
@@ -27,8 +28,35 @@ from ..control.wbc import WBCConfig
 from ..designs.base import Robot
 from ..errors import ConfigError
 from . import control
+from . import scenarios as sc
 from . import tasks as tk
 from .rollout import check_horizon
+
+
+@dataclass(frozen=True)
+class Robust:
+    """How the objective takes a task's scenarios (static): their weighted mean, or a smooth worst case
+    (a log-sum-exp of each metric at `temperature` × its weighted mean), plus `slip_weight` × the
+    metric's scale × the scenarios' slip penalty (scenarios.slip_penalty: stance forces outside the
+    ground's friction cone, a foot that pulls); max_latency sizes the plant's queue of past torques."""
+
+    mode: str = "mean"
+    temperature: float = 0.05
+    max_latency: int = 1
+    slip_weight: float = 0.0
+
+    def __post_init__(self):
+        if self.mode not in ROBUST:
+            raise ConfigError(f"robust = {self.mode!r}: valid {', '.join(ROBUST)}")
+        if isinstance(self.temperature, bool) or not (isinstance(self.temperature, (int, float))
+                                                      and 0 < self.temperature <= 10):
+            raise ConfigError(f"robust temperature = {self.temperature!r} must be a number in (0, 10]")
+        if isinstance(self.slip_weight, bool) or not (isinstance(self.slip_weight, (int, float))
+                                                      and 0 <= self.slip_weight < math.inf):
+            raise ConfigError(f"slip weight = {self.slip_weight!r} must be a finite number ≥ 0")
+
+
+ROBUST = ("mean", "worst")
 
 
 @dataclass(frozen=True, eq=False)  # (arrays inside: compared by identity, like a Robot)
@@ -43,6 +71,45 @@ class Problem:
     control_masks: tuple  # arrays (T,) per control parameter of the robot: the tasks it sets
     tasks: tuple[tk.Task, ...]  # host: at the robot's scale (outside the compile key: traced code never reads it)
     nominal_speed: float  # host: the robot's NOMINAL TROT speed (the scale of a speed tolerance), m/s
+    # Scenarios (sim/scenarios.py): each task rolls out in each of them, and the objective takes their
+    # weighted mean or smooth worst case (`robust`). None: the nominal world alone, as before.
+    disturbances: sc.Disturbance | None = None  # array (S, …)
+    scenario_weights: np.ndarray | None = None  # array (S,), summing to 1
+    robust: Robust = None  # static
+    scenarios: tuple = ()  # host: the Scenarios
+
+    @property
+    def n_scenarios(self) -> int:
+        return len(self.scenarios)
+
+    @property
+    def max_latency(self) -> int:
+        """Rows of the plant's queue of past torques (static: the longest delay of the scenarios, ≥ 1)."""
+        return self.robust.max_latency
+
+    @property
+    def nominal(self) -> Problem:
+        """The same problem in the nominal world alone (no scenarios)."""
+        return dataclasses.replace(self, disturbances=None, scenario_weights=None, robust=None, scenarios=())
+
+    def with_scenarios(self, scenarios, weights=None, robust: str = "mean", temperature: float = 0.05,
+                       slip_weight: float = 0.0) -> Problem:
+        """This problem with each task rolled out in each of `scenarios` (Scenarios or names of the
+        standard set; sim/scenarios.py), weighed by `weights` (None: equally), the objective taking their
+        mean ("mean") or a smooth worst case ("worst": a log-sum-exp at `temperature` × the metric's
+        mean), and penalising slips by `slip_weight` (Robust)."""
+        scs = sc.scenarios(scenarios) if isinstance(scenarios, str) or any(isinstance(x, str) for x in scenarios) \
+            else tuple(scenarios)
+        if not scs:
+            return self.nominal
+        w = np.ones(len(scs)) if weights is None else np.asarray(weights, dtype=float)
+        if w.shape != (len(scs),) or not np.isfinite(w).all() or (w < 0).any() or not w.sum() > 0:
+            raise ConfigError(f"scenario weights {list(map(float, np.ravel(w)))} for {len(scs)} scenarios "
+                              f"({', '.join(s.name for s in scs)}): need one finite weight ≥ 0 each, not all 0")
+        rb = Robust(robust, float(temperature), max(1, max(s.latency for s in scs)), float(slip_weight))
+        check_horizon(self.robot.topology, self.steps, len(self.tasks) * len(scs))
+        return dataclasses.replace(self, disturbances=sc.disturbance(scs, self.h),
+                                   scenario_weights=w / w.sum(), robust=rb, scenarios=scs)
 
     @property
     def names(self) -> tuple[str, ...]:
@@ -77,17 +144,17 @@ class Problem:
         the tasks (optimize/split.py), one task for the MuJoCo loop."""
         idx = np.asarray([self.index(t) for t in tasks])
         ts = tuple(self.tasks[i] for i in idx)
-        return Problem(self.robot, self.steps, self.h, self.gait, self.wbc,
-                       jax.tree_util.tree_map(lambda a: a[idx], self.refs),
-                       np.asarray(_weights(ts, [float(self.weights[i]) for i in idx])),
-                       tuple(np.asarray(m)[idx] for m in self.control_masks), ts, self.nominal_speed)
+        return dataclasses.replace(self, refs=jax.tree_util.tree_map(lambda a: a[idx], self.refs),
+                                   weights=np.asarray(_weights(ts, [float(self.weights[i]) for i in idx])),
+                                   control_masks=tuple(np.asarray(m)[idx] for m in self.control_masks), tasks=ts)
 
     def __reduce__(self):  # to a worker process: the robot by its key (designs.robot_key), the rest as it is
         from ..designs import robot_key
 
         arrays = jax.tree_util.tree_map(np.asarray, (self.refs, self.weights, self.control_masks))
+        worlds = jax.tree_util.tree_map(np.asarray, (self.disturbances, self.scenario_weights))
         return _rebuild, (robot_key(self.robot), self.steps, self.h, self.gait, self.wbc, *arrays, self.tasks,
-                          self.nominal_speed)
+                          self.nominal_speed, *worlds, self.robust, self.scenarios)
 
 
 def _rebuild(key, *rest):
@@ -100,8 +167,8 @@ class _Host:
     """The host-side fields of a Problem inside its pytree's static part, equal to any other: they
     are not part of a compilation's key (see the module doc)."""
 
-    def __init__(self, tasks, nominal_speed):
-        self.tasks, self.nominal_speed = tasks, nominal_speed
+    def __init__(self, tasks, nominal_speed, scenarios):
+        self.tasks, self.nominal_speed, self.scenarios = tasks, nominal_speed, scenarios
 
     def __eq__(self, other):
         return isinstance(other, _Host)
@@ -111,13 +178,15 @@ class _Host:
 
 
 def _flatten(pb: Problem):
-    return (pb.refs, pb.weights, pb.control_masks), (pb.robot, pb.steps, pb.h, pb.gait, pb.wbc,
-                                                       _Host(pb.tasks, pb.nominal_speed))
+    return (pb.refs, pb.weights, pb.control_masks, pb.disturbances, pb.scenario_weights), \
+        (pb.robot, pb.steps, pb.h, pb.gait, pb.wbc, pb.robust, _Host(pb.tasks, pb.nominal_speed, pb.scenarios))
 
 
 def _unflatten(static, arrays):
-    robot, steps, h, gait, wbc, host = static
-    return Problem(robot, steps, h, gait, wbc, *arrays, host.tasks, host.nominal_speed)
+    robot, steps, h, gait, wbc, robust, host = static
+    refs, weights, masks, worlds, sw = arrays
+    return Problem(robot, steps, h, gait, wbc, refs, weights, masks, host.tasks, host.nominal_speed, worlds, sw,
+                   robust, host.scenarios)
 
 
 jax.tree_util.register_pytree_node(Problem, _flatten, _unflatten)

@@ -23,6 +23,8 @@ from ..control.step import control_step, controller
 from ..errors import ConfigError
 from ..model import dynamics as dyn
 from ..model import loops
+from . import plant
+from . import scenarios as sc
 from .initial_state import initial_state
 from .record import Record
 
@@ -77,9 +79,11 @@ def check_horizon(topo, steps, batch: int = 1) -> None:
                           f"(at most {have // per_step} steps)")
 
 
-def simulate(problem, p, guess, ref: pl.Reference, x0=None) -> Record:
+def simulate(problem, p, guess, ref: pl.Reference, x0=None, world: sc.Disturbance | None = None) -> Record:
     """Roll out one task of `problem` (its reference `ref`, a row of `problem.reference(p)`) from the
-    stance state x0(p) (or from the given base-and-hinge q0 `x0`)."""
+    stance state x0(p) (or from the given base-and-hinge q0 `x0`); `world`: a scenario row of
+    `problem.disturbances` (sim/scenarios.py), which the plant (sim/plant.py) takes instead of the
+    controller's model."""
     robot, h = problem.robot, problem.h
     topo = robot.topology
     geom = robot.build(p)
@@ -88,35 +92,49 @@ def simulate(problem, p, guess, ref: pl.Reference, x0=None) -> Record:
         q0 = x0
     ctrl = controller(problem, geom, ref, q0[:3])
     feet0 = dyn.site_positions(topo, geom, q0)[jnp.array(topo.feet)]
+    world = None if world is None else plant.Plant(problem, geom, world, ref.gravity)
 
     def step(carry, k):
-        q, u, ps = carry
+        q, u, ps, late = carry
         t = k * h
         D, tg, out, ps = control_step(ctrl, q, u, t, ps)
-        u_next = u + h * out.udot
+        tau, udot, grf = out.tau, out.udot, out.lam_feet
+        if world is not None:
+            tau, late = world.delay(out.tau, late, k, u)
+            udot, grf = world.accelerate(q, u, tau, k, tg)
+        u_next = u + h * udot
         q_next = project(topo, geom, dyn.integrate(q, u_next, h), tg.feet_pos, tg.contact)
         rec = Record(
-            t=t, time_engine=t, q=q, u=u, tau=out.tau, tau_cmd=out.tau, udot=out.udot, lam=out.lam_feet,
-            grf=out.lam_feet, contact=tg.contact,
+            t=t, time_engine=t, q=q, u=u, tau=tau, tau_cmd=out.tau, udot=udot, lam=out.lam_feet,
+            grf=grf, contact=tg.contact,
             base_ref=tg.base.pos, base_vel_ref=tg.base.vel, feet_pos=D.feet_pos, feet_ref=tg.feet_pos,
             loop_residual=jnp.max(jnp.abs(loops.closure(topo, geom, q)), initial=0.0),
             loop_cond=loops.passive_condition_numbers(topo, geom, q), range_violation=topo.range_violation(q),
             qp_primal=out.sol.primal_residual, qp_dual=out.sol.dual_residual, qp_iterations=out.sol.iterations,
         )
-        return (q_next, u_next, ps), rec
+        return (q_next, u_next, ps, late), rec
 
     # The adjoint recomputes each step from its carry instead of storing the step's ~800
     # intermediates (their stores and loads cost more than the arithmetic); the QP's solution
     # is kept (qp.SOLUTION_NAME), so its interior-point iterations run once, forward only.
     step = jax.checkpoint(step, policy=jax.checkpoint_policies.save_only_these_names(SOLUTION_NAME))
-    _, traj = jax.lax.scan(step, (q0, u0, pl.planner_init(feet0)), jnp.arange(problem.steps))
+    late0 = None if world is None else jnp.zeros((problem.max_latency, topo.nu_act))  # past torques
+    _, traj = jax.lax.scan(step, (q0, u0, pl.planner_init(feet0), late0), jnp.arange(problem.steps))
     return traj
 
 
 def simulate_all(problem, p, guess, x0=None) -> Record:
     """`simulate` of every task of the problem at once (vmapped): the Record fields gain a leading
-    task axis (pure JAX: what the objective differentiates)."""
-    return jax.vmap(lambda ref: simulate(problem, p, guess, ref, x0))(problem.reference(p))
+    task axis (pure JAX: what the objective differentiates). A problem with scenarios rolls out each
+    task in each (one flat axis, task-major: row i·S + s is task i in scenario s)."""
+    refs = problem.reference(p)
+    if problem.disturbances is None:
+        return jax.vmap(lambda ref: simulate(problem, p, guess, ref, x0))(refs)
+    S = problem.n_scenarios
+    refs = jax.tree_util.tree_map(lambda a: jnp.repeat(a, S, axis=0), refs)
+    worlds = jax.tree_util.tree_map(lambda a: jnp.tile(a, (len(problem.tasks),) + (1,) * (a.ndim - 1)),
+                                    problem.disturbances)
+    return jax.vmap(lambda ref, w: simulate(problem, p, guess, ref, x0, w))(refs, worlds)
 
 
 rollouts = jax.jit(simulate_all)  # compiled once per problem structure (robot, horizon, controller, number of tasks)
