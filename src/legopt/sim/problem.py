@@ -10,7 +10,9 @@ references, the weights, and which tasks each control parameter sets. The tasks 
 compilation serves every task set of a size (as it did before the Problem, when the references
 were an argument); no traced code reads them. A robot with control parameters (sim/control.py)
 gets its references from the design vector at run time (`Problem.reference`), so their
-derivatives are exact.
+derivatives are exact. `with_scenarios` adds the disturbed worlds each task also runs in
+(sim/scenarios.py: their arrays, weights and how the objective takes them; the rollout's plant,
+sim/plant.py); without them a Problem compiles and computes as before.
 """
 
 from __future__ import annotations
@@ -80,7 +82,8 @@ class Problem:
 
     @property
     def n_scenarios(self) -> int:
-        return len(self.scenarios)
+        """S, from the arrays (traced code reads it; the Scenarios themselves are host data)."""
+        return 0 if self.disturbances is None else int(np.shape(self.disturbances.friction)[0])
 
     @property
     def max_latency(self) -> int:

@@ -186,6 +186,12 @@ def disturbance(scs, h: float, mu: float = FRICTION) -> Disturbance:
                        np.asarray(bm, dtype=float), np.asarray(fr, dtype=float), np.asarray(lat, dtype=np.int32))
 
 
+def calm(d: Disturbance):
+    """(S,) whether our plant under each scenario is the controller's model (no push, payload, trunk
+    error or delay: at most the ground's friction differs), so that its rollout is the nominal one."""
+    return (d.push_step >= NO_PUSH) & (d.payload[..., 0] == 0) & (d.base_mass == 1.0) & (d.latency == 0)
+
+
 def _shift(mass, x):
     """Parallel-axis term of a mass at offset x."""
     return mass * (x @ x * jnp.eye(3) - jnp.outer(x, x))
