@@ -1,6 +1,6 @@
 """Table II's optima under the standard twenty MuJoCo scenarios (issue 32): pushes, payloads, friction,
 the trunk's mass, control delay (validate/scenarios.py), on Table I's four tasks, beside the stock
-Dog V2 and the default Dog V3.
+Dog V2 and the default Dog V3, and the V3-PZR run's start and its scenario-robust optimum.
 
     python scripts/robustness.py [--out docs/results/robustness]
 
@@ -24,6 +24,11 @@ DESIGNS = {  # name → (its file's stem, robot, design)
     "Dog V3 (default)": ("dog-v3", "dog-v3", None),
     **{run: (run, "dog-v2-femur" if run.startswith("V2-femur") else "dog-v3", str(RUNS / run / "design.json"))
        for run in ("V2-femur-SMAV", "V2-femur-PZR", "V3-SMAV", "V3-SMAV+", "V3-PQ", "V3-PQ+", "V3-PZR", "V3-PZR+")},
+    # the V3-PZR run's start, and the optimum of the same run over six scenarios in our simulator
+    "V3-PZR start": ("V3-PZR-start", "dog-v3", "V3-PZR"),
+    "V3-PZR robust": ("V3-PZR-robust", "dog-v3", str(RUNS / "V3-PZR-robust" / "design.json")),
+    "V3-PZR robust, slip ×1000": ("V3-PZR-robust-slip1000", "dog-v3",
+                                  str(RUNS / "V3-PZR-robust-slip1000" / "design.json")),
 }
 WEIGHTS = {"stand": 0.17, "crouched-trot": 0.07, "nominal-trot": 0.50, "power-trot": 0.26}
 

@@ -190,3 +190,17 @@ def test_scenarios_through_the_command_line(capsys, tmp_path):
     assert r["final"]["friction_excess_max"] < 0 and r["final"]["slip"] == 0  # no foot slips in either world
     assert_one_line_error(main, ["optimize", "--out", str(out), "--resume", "--scenarios", "nominal"], capsys,
                           "--scenarios")
+
+
+def test_a_batch_of_designs_in_the_scenarios_is_each_design_alone():
+    """Objective.many rolls B designs × T tasks × S scenarios on one axis: each design's L and gradient
+    are its own (value_and_grad), to round-off."""
+    spec = ObjectiveSpec(metric="smav", tasks=("stand", "nominal-trot"), steps=30, scenarios=SHORT[:3],
+                         robust="worst", slip_weight=10.0)
+    obj = spec_objective(V2, spec, V2.defaults())
+    X = np.array([[0.26], [0.3]])
+    rows = obj.many(X, grad=True)
+    for x, r in zip(X, rows):
+        v, aux, g = obj.value_and_grad(x)
+        assert r["L"] == pytest.approx(v, rel=1e-10) and r["aux"]["slip"] == pytest.approx(aux["slip"], abs=1e-14)
+        np.testing.assert_allclose(r["grad"], g, rtol=1e-8)
