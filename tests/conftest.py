@@ -34,11 +34,13 @@ def rng():
     return np.random.default_rng(1234)
 
 
-@pytest.fixture(autouse=True, scope="module")
+@pytest.fixture(autouse=True)
 def _release_compiled_functions():
-    """Drop the compiled functions when a module ends if this process holds many mappings (the next
-    module loads what it needs from the persistent cache in ~0.1 s each, but traces it again, which
-    takes seconds for a rollout: so only when needed)."""
+    """Drop the compiled functions after a test if this process holds many mappings (what follows loads
+    what it needs from the persistent cache in ~0.1 s each, but traces it again, which takes seconds
+    for a rollout: so only when needed). After each test, not each module: a module of many large
+    programs (test_scenarios_sim's batches of scenarios) crossed the kernel's limit within itself, and
+    XLA aborted the worker (measured in a fresh clone's `make test`)."""
     yield
     if _maps() > MAX_MAPS:
         jax.clear_caches()
@@ -50,8 +52,8 @@ def _release_compiled_functions():
 # than the 4th), then one to whichever is nearly done; the short files come last and fill the gaps.
 LONGEST_FIRST = ("test_zoo", "test_imported", "test_gradients", "test_batch", "test_split", "test_control_params",
                  "test_report", "test_sweep", "test_validate", "test_terrain", "test_controller", "test_cli_contract",
-                 "test_gaits", "test_run_file", "test_design_derivatives", "test_optimize", "test_stairs",
-                 "test_scenarios", "test_dynamics_mujoco")
+                 "test_scenarios_sim", "test_gaits", "test_run_file", "test_design_derivatives", "test_optimize",
+                 "test_stairs", "test_scenarios", "test_dynamics_mujoco")
 
 
 def pytest_collection_modifyitems(items):
