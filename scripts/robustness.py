@@ -29,6 +29,8 @@ DESIGNS = {  # name → (its file's stem, robot, design)
     "V3-PZR robust": ("V3-PZR-robust", "dog-v3", str(RUNS / "V3-PZR-robust" / "design.json")),
     "V3-PZR robust, slip ×1000": ("V3-PZR-robust-slip1000", "dog-v3",
                                   str(RUNS / "V3-PZR-robust-slip1000" / "design.json")),
+    "V3-PZR robust, w_torque free": ("V3-PZR-robust-wtorque", "dog-v3",
+                                     str(RUNS / "V3-PZR-robust-wtorque" / "design.json")),
 }
 WEIGHTS = {"stand": 0.17, "crouched-trot": 0.07, "nominal-trot": 0.50, "power-trot": 0.26}
 
