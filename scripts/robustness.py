@@ -35,17 +35,20 @@ DESIGNS = {  # name → (its file's stem, robot, design)
 WEIGHTS = {"stand": 0.17, "crouched-trot": 0.07, "nominal-trot": 0.50, "power-trot": 0.26}
 
 
-def run(name, stem, robot, design, out: Path) -> dict:
-    f = out / f"{stem}.json"
+def legopt_json(name, f: Path, args) -> dict:
+    """The JSON `legopt ARGS --json` prints, kept in f (run once: skipped when f exists)."""
     if not f.exists():
-        cmd = [sys.executable, "-m", "legopt.cli", "validate", "--robot", robot, "--task", "all",
-               "--scenarios", "standard", "--json", *(["--design", design] if design else [])]
-        res = subprocess.run(cmd, capture_output=True, text=True)
+        res = subprocess.run([sys.executable, "-m", "legopt.cli", *args, "--json"], capture_output=True, text=True)
         if res.returncode not in (0, 3):
             raise SystemExit(f"{name}: {res.stderr.strip()}")
         f.write_text(res.stdout)
         print(f"{name}: wrote {f}", flush=True)
     return json.loads(f.read_text())
+
+
+def run(name, stem, robot, design, out: Path) -> dict:
+    return legopt_json(name, out / f"{stem}.json", ["validate", "--robot", robot, "--task", "all", "--scenarios",
+                                                    "standard", *(["--design", design] if design else [])])
 
 
 def row(name, d) -> str:

@@ -11,28 +11,17 @@ the ground. ours.md: per design, the pairs that fail in each engine and how they
 """
 
 import argparse
-import json
-import subprocess
-import sys
 from pathlib import Path
 
-from robustness import DESIGNS, ROOT, run as run_mujoco
+from robustness import DESIGNS, ROOT, legopt_json, run as run_mujoco
 
 SHOWN = ("Dog V2 (stock)", "Dog V3 (default)", "V2-femur-PZR", "V3-SMAV", "V3-PQ", "V3-PZR", "V3-PZR+",
          "V3-PZR start", "V3-PZR robust")
 
 
 def ours(name, stem, robot, design, out: Path) -> dict:
-    f = out / f"{stem}.ours.json"
-    if not f.exists():
-        cmd = [sys.executable, "-m", "legopt.cli", "evaluate", "--robot", robot, "--scenarios", "standard", "--json",
-               *(["--design", design] if design else [])]
-        res = subprocess.run(cmd, capture_output=True, text=True)
-        if res.returncode not in (0, 3):
-            raise SystemExit(f"{name}: {res.stderr.strip()}")
-        f.write_text(res.stdout)
-        print(f"{name}: wrote {f}", flush=True)
-    return json.loads(f.read_text())
+    return legopt_json(name, out / f"{stem}.ours.json", ["evaluate", "--robot", robot, "--scenarios", "standard",
+                                                         *(["--design", design] if design else [])])
 
 
 def row(name, o, m) -> str:
