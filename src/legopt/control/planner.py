@@ -100,6 +100,7 @@ class Reference(NamedTuple):
     gravity: jax.Array        # (3,) g in the task's ground frame, m/s² ((0, 0, −9.81) on the flat: sim/terrain.py)
     stairs: jax.Array         # (5,) rise, run, count, at of the stairs ahead (`ground_height`; count 0: none)
                               # and reach, the hips' half spacing along the body (`stairs_pose`)
+    mpc: jax.Array = 0.0      # 1.0: the WBC tracks the centroidal MPC's forces (control/mpc.py; a Problem with `mpc`)
 
 
 def stance_time(spec: Reference):
@@ -433,6 +434,9 @@ class Targets(NamedTuple):
     feet_acc: jax.Array       # (4, 3)
     contact: jax.Array        # (4,) 1.0 stance, 0.0 swing
     landing: jax.Array        # (4,) 1.0 on the last two steps of a swing (touchdown within 2h)
+    foothold: jax.Array = None  # (4, 3) where each swing lands (the MPC's lever arms: control/mpc.py)
+    forces: jax.Array = None    # (4, 3) ground forces the WBC tracks on the feet down (the MPC's plan; None: none)
+    forces_on: jax.Array = None  # (4,) 1.0 where the plan holds the foot down
 
 
 def planner_init(feet_pos) -> PlannerState:
@@ -509,5 +513,6 @@ def plan(c, state: PlannerState, t, base_vel, hip_pos_world, feet_pos):
         feet_acc=jnp.where(down, 0.0, sw_acc),
         contact=contact,
         landing=(1.0 - contact) * contact_schedule(t + 2.0 * h, spec, cfg)[0],
+        foothold=foothold,
     )
     return PlannerState(liftoff_pos, stance_pos, contact, state.ground_z, liftoff_phase, tread), targets

@@ -5,11 +5,16 @@ validation loop share.
 dataclass pytree, static structure plus arrays): the tree and the controller's settings as
 static fields, the design's geometry and the task's reference as arrays. The planner and the
 WBC read their settings from it.
+
+A problem with a task that asks for the centroidal MPC (control/mpc.py) gives the Controller its
+`mpc` settings; the controller's state is then the planner's and the MPC's last Plan (`MPCState`),
+re-planned where the caller says (`replan`: every `mpc.every` steps), else the planner's alone.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import jax
 import jax.numpy as jnp
@@ -17,6 +22,7 @@ import jax.numpy as jnp
 from ..model import dynamics as dyn
 from ..model import spatial as sp
 from ..model.tree import Geometry, Topology, joint_positions
+from . import mpc as mp
 from . import planner as pl
 from .wbc import WBCConfig, control
 
@@ -27,6 +33,7 @@ class Controller:
     wbc: WBCConfig  # static
     gait: pl.GaitConfig  # static
     h: float  # static: the control period, s
+    mpc: mp.MPCConfig | None  # static: the centroidal MPC's settings (None: no task asks for it)
     geom: Geometry
     hips: jax.Array  # (n_feet, 3) hip (HAA) joint positions in the base frame, per foot (Raibert footholds)
     base0: jax.Array  # (3,) initial base position, the anchor of the open-loop base reference
@@ -34,7 +41,12 @@ class Controller:
 
 
 jax.tree_util.register_dataclass(Controller, data_fields=["geom", "hips", "base0", "ref"],
-                                 meta_fields=["topo", "wbc", "gait", "h"])
+                                 meta_fields=["topo", "wbc", "gait", "h", "mpc"])
+
+
+class MPCState(NamedTuple):
+    planner: pl.PlannerState
+    plan: mp.Plan
 
 
 def controller(problem, geom: Geometry, ref: pl.Reference, base0) -> Controller:
@@ -42,13 +54,28 @@ def controller(problem, geom: Geometry, ref: pl.Reference, base0) -> Controller:
     gait settings and step h) for the design of geometry `geom`, its base starting at base0."""
     topo = problem.robot.topology
     hips = joint_positions(geom)[jnp.array(topo.hip_bodies)]
-    return Controller(topo, problem.wbc, problem.gait, problem.h, geom, hips, jnp.asarray(base0), ref)
+    return Controller(topo, problem.wbc, problem.gait, problem.h, problem.mpc, geom, hips, jnp.asarray(base0), ref)
 
 
-def control_step(c: Controller, q, u, t, ps: pl.PlannerState):
-    """Planner then WBC at the measured state (q, u), time t: (dynamics, targets, WBC output, planner state)."""
+def initial_state(c: Controller, feet_pos):
+    """The controller's state before its first step, the feet standing at feet_pos."""
+    ps = pl.planner_init(feet_pos)
+    if c.mpc is None:
+        return ps
+    n = feet_pos.shape[0]
+    return MPCState(ps, mp.Plan(jnp.zeros((n, 3), feet_pos.dtype), jnp.zeros(n, feet_pos.dtype)))
+
+
+def control_step(c: Controller, q, u, t, state, replan: bool = True):
+    """Planner (then the MPC, where `replan`) then WBC at the measured state (q, u), time t: (dynamics,
+    targets, WBC output, the controller's state)."""
     D = dyn.dynamics(c.topo, c.geom, q, u, c.ref.gravity)
     R = sp.quat_to_rot(q[3:7])
     hips = q[:3] + c.hips @ R.T
-    ps, tg = pl.plan(c, ps, t, u[:3], hips, D.feet_pos)
-    return D, tg, control(c, q, u, D, R, tg), ps
+    if c.mpc is None:
+        ps, tg = pl.plan(c, state, t, u[:3], hips, D.feet_pos)
+        return D, tg, control(c, q, u, D, R, tg), ps
+    ps, tg = pl.plan(c, state.planner, t, u[:3], hips, D.feet_pos)
+    plan = mp.solve(c, D, q, u, t, tg) if replan else state.plan
+    tg = tg._replace(forces=plan.forces, forces_on=plan.on)
+    return D, tg, control(c, q, u, D, R, tg), MPCState(ps, plan)

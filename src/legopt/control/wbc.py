@@ -15,8 +15,10 @@ Inequalities G z ≤ l:
     a swing foot's rows become 0 ≤ 1 so the interior point keeps a strict interior.
 Objective ½ zᵀQz + cᵀz: weighted least squares of base 6-D tracking (PD on the planner's
 reference), swing-foot tracking, torque minimisation, plus a small regularisation of u̇
-and λ that makes Q positive definite. The contact-foot position tracking acts through the
-stance rows' stabilisation term (K_p, K_d), where it is enforced exactly.
+and λ that makes Q positive definite; under the centroidal MPC (control/mpc.py) also the
+tracking of its planned ground forces, w ‖λ_i − f_i‖² on the stance feet it holds. The
+contact-foot position tracking acts through the stance rows' stabilisation term (K_p, K_d),
+where it is enforced exactly.
 
 A planar leg (Solo-8's: hip pitch and knee, one axis) cannot move its foot along its plane's normal
 n_i relative to the base, so its stance rows along n_i are the base's: four such feet put four rows
@@ -115,7 +117,9 @@ def _orientation_error(R, rpy):
 def assemble(c, q, u, D: Dynamics, base_R, tg: Targets) -> QP:
     """The QP of one control step at the measured state (q, u) (D: its dynamics; base_R: the base's
     rotation; c: the step's control.step.Controller: its topology, geometry, WBCConfig, step h, and
-    the task reference's `wbc_scale`, factors on w_base_lin, w_base_ang, w_swing, w_torque)."""
+    the task reference's `wbc_scale`, factors on w_base_lin, w_base_ang, w_swing, w_torque). Targets
+    with forces (the centroidal MPC's plan, control/mpc.py) have them tracked by the stance feet the
+    plan holds, in a task that asks for the MPC."""
     topo, geom, cfg, h, scale = c.topo, c.geom, c.wbc, c.h, c.ref.wbc_scale
     w_lin, w_ang, w_sw, w_tau = (scale[i] * w for i, w in
                                  enumerate((cfg.w_base_lin, cfg.w_base_ang, cfg.w_swing, cfg.w_torque)))
@@ -158,8 +162,12 @@ def assemble(c, q, u, D: Dynamics, base_R, tg: Targets) -> QP:
     c_u = -w_sw * J_sw.T @ b_sw + jnp.pad(c_base, (0, nv - 6))
     reg = jnp.concatenate([jnp.full(nv, cfg.reg_udot), jnp.full(nt, w_tau), jnp.full(nλ + nl, cfg.reg_force),
                            jnp.full(len(planar), cfg.slip_weight)])
-    Q = jnp.pad(Q_uu, ((0, n - nv), (0, n - nv))) + jnp.diag(reg)
     cvec = jnp.pad(c_u, (0, n - nv))
+    if tg.forces is not None:  # w ‖λ_i − f_i‖² on the stance feet the plan holds
+        w_f = jnp.repeat(c.mpc.w_track * c.ref.mpc * c_flag * tg.forces_on, 3)
+        reg = reg.at[iff].add(w_f)
+        cvec = cvec.at[iff].add(-w_f * tg.forces.reshape(nλ))
+    Q = jnp.pad(Q_uu, ((0, n - nv), (0, n - nv))) + jnp.diag(reg)
 
     # --- equalities
     dyn_rows = jnp.concatenate([D.M, -S.T, -J_feet.T, -J_ckc.T, jnp.zeros((nv, len(planar)))], axis=1)

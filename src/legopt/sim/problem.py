@@ -25,6 +25,7 @@ from dataclasses import dataclass
 import jax
 import numpy as np
 
+from ..control.mpc import MPCConfig
 from ..control.planner import GaitConfig, Reference
 from ..control.wbc import WBCConfig
 from ..designs.base import Robot
@@ -79,6 +80,7 @@ class Problem:
     scenario_weights: np.ndarray | None = None  # array (S,), summing to 1
     robust: Robust = None  # static
     scenarios: tuple = ()  # host: the Scenarios
+    mpc: MPCConfig | None = None  # static: the centroidal MPC's settings where a task asks for it (control/mpc.py)
 
     @property
     def n_scenarios(self) -> int:
@@ -157,7 +159,7 @@ class Problem:
         arrays = jax.tree_util.tree_map(np.asarray, (self.refs, self.weights, self.control_masks))
         worlds = jax.tree_util.tree_map(np.asarray, (self.disturbances, self.scenario_weights))
         return _rebuild, (robot_key(self.robot), self.steps, self.h, self.gait, self.wbc, *arrays, self.tasks,
-                          self.nominal_speed, *worlds, self.robust, self.scenarios)
+                          self.nominal_speed, *worlds, self.robust, self.scenarios, self.mpc)
 
 
 def _rebuild(key, *rest):
@@ -182,14 +184,14 @@ class _Host:
 
 def _flatten(pb: Problem):
     return (pb.refs, pb.weights, pb.control_masks, pb.disturbances, pb.scenario_weights), \
-        (pb.robot, pb.steps, pb.h, pb.gait, pb.wbc, pb.robust, _Host(pb.tasks, pb.nominal_speed, pb.scenarios))
+        (pb.robot, pb.steps, pb.h, pb.gait, pb.wbc, pb.robust, pb.mpc, _Host(pb.tasks, pb.nominal_speed, pb.scenarios))
 
 
 def _unflatten(static, arrays):
-    robot, steps, h, gait, wbc, robust, host = static
+    robot, steps, h, gait, wbc, robust, mpc, host = static
     refs, weights, masks, worlds, sw = arrays
     return Problem(robot, steps, h, gait, wbc, refs, weights, masks, host.tasks, host.nominal_speed, worlds, sw,
-                   robust, host.scenarios)
+                   robust, host.scenarios, mpc)
 
 
 jax.tree_util.register_pytree_node(Problem, _flatten, _unflatten)
@@ -245,5 +247,7 @@ def problem(robot: Robot, tasks=None, steps: int | None = None, weights=None, ga
     _check_stairs_ahead(robot, ts)
     gait = tk.gait_for(robot) if gait is None else gait
     nominal = tk.task("nominal-trot", robot).speed
+    # the MPC's settings where a task asks for it (other ones: dataclasses.replace); none: compiled without it
+    mpc = MPCConfig() if any(t.planner == "mpc" for t in ts) else None
     return Problem(robot, steps, tk.H, gait, wbc, tk.reference(ts, robot, gait), np.asarray(_weights(ts, weights)),
-                   control.masks(robot, ts), ts, float(nominal))
+                   control.masks(robot, ts), ts, float(nominal), mpc=mpc)

@@ -19,7 +19,7 @@ from jax.scipy.linalg import cho_factor, cho_solve
 
 from ..control import planner as pl
 from ..control.qp import SOLUTION_NAME
-from ..control.step import control_step, controller
+from ..control.step import control_step, controller, initial_state as control_state
 from ..errors import ConfigError
 from ..model import dynamics as dyn
 from ..model import loops
@@ -94,10 +94,10 @@ def simulate(problem, p, guess, ref: pl.Reference, x0=None, world: sc.Disturbanc
     feet0 = dyn.site_positions(topo, geom, q0)[jnp.array(topo.feet)]
     world = None if world is None else plant.Plant(problem, geom, world, ref.gravity)
 
-    def step(carry, k):
+    def step(carry, k, replan=True):
         q, u, ps, late = carry
         t = k * h
-        D, tg, out, ps = control_step(ctrl, q, u, t, ps)
+        D, tg, out, ps = control_step(ctrl, q, u, t, ps, replan)
         tau, udot, grf = out.tau, out.udot, out.lam_feet
         if world is not None:
             tau, late = world.delay(out.tau, late, k, u)
@@ -117,9 +117,29 @@ def simulate(problem, p, guess, ref: pl.Reference, x0=None, world: sc.Disturbanc
     # The adjoint recomputes each step from its carry instead of storing the step's ~800
     # intermediates (their stores and loads cost more than the arithmetic); the QP's solution
     # is kept (qp.SOLUTION_NAME), so its interior-point iterations run once, forward only.
-    step = jax.checkpoint(step, policy=jax.checkpoint_policies.save_only_these_names(SOLUTION_NAME))
+    policy = jax.checkpoint_policies.save_only_these_names(SOLUTION_NAME)
     late0 = None if world is None else jnp.zeros((problem.max_latency, topo.nu_act))  # past torques
-    _, traj = jax.lax.scan(step, (q0, u0, pl.planner_init(feet0), late0), jnp.arange(problem.steps))
+    carry = (q0, u0, control_state(ctrl, feet0), late0)
+    if ctrl.mpc is None:
+        return jax.lax.scan(jax.checkpoint(step, policy=policy), carry, jnp.arange(problem.steps))[1]
+    return _planned(jax.checkpoint(step, policy=policy, static_argnums=(2,)), carry, problem.steps, ctrl.mpc.every)
+
+
+def _planned(step, carry, steps, every):
+    """The scan of a rollout whose MPC re-plans every `every` steps: blocks of a re-planning step and
+    `every` − 1 steps that keep its plan (a scan of blocks, not a condition in each step: under vmap
+    both sides of a condition would run, the MPC at every step)."""
+    def block(carry, k0, n):
+        carry, first = step(carry, k0, True)
+        carry, rest = jax.lax.scan(lambda c, k: step(c, k, False), carry, k0 + 1 + jnp.arange(n - 1))
+        return carry, jax.tree_util.tree_map(lambda a, b: jnp.concatenate([a[None], b]), first, rest)
+
+    nb, tail = divmod(steps, every)
+    carry, traj = jax.lax.scan(lambda c, k0: block(c, k0, every), carry, every * jnp.arange(nb))
+    traj = jax.tree_util.tree_map(lambda a: a.reshape((nb * every,) + a.shape[2:]), traj)
+    if tail:
+        _, rest = block(carry, nb * every, tail)
+        traj = jax.tree_util.tree_map(lambda a, b: jnp.concatenate([a, b]), traj, rest)
     return traj
 
 

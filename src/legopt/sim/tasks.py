@@ -62,11 +62,14 @@ class Task:
     stairs_run: float = 0.3  # m: each tread's depth
     stairs_count: int = 1  # steps (1: a single step up or down)
     stairs_at: float = 0.5  # m: the first riser, ahead of the base's start along the heading
+    planner: str = "heuristic"  # "mpc": the WBC tracks a centroidal MPC's forces (control/mpc.py)
 
     def __post_init__(self):
         where = f"task {self.name}"
         if not isinstance(self.name, str) or not self.name:
             raise ConfigError(f"a task needs a name (a non-empty string), got {self.name!r}")
+        if self.planner not in PLANNERS:
+            raise ConfigError(f"{where}: unknown planner {self.planner!r}; valid: {', '.join(PLANNERS)}")
         if self.gait not in gaits.GAITS:
             raise ConfigError(f"{where}: unknown gait {self.gait!r}; valid: {', '.join(GAITS)}")
         for key in ("speed", "weight", "lateral_speed", "yaw_rate", "slope", "cross_slope"):
@@ -93,6 +96,10 @@ class Task:
     def steps(self) -> int:
         return N if self.duration is None else steps_of(self.duration)
 
+
+# "heuristic": the base follows the planner's open-loop reference (control/planner.py); "mpc": the
+# WBC also tracks the ground forces a convex centroidal MPC plans over the next 0.33 s (control/mpc.py)
+PLANNERS = ("heuristic", "mpc")
 
 TABLE_I = (
     Task("stand", 0.48, 0.0, "stand", 0.17),
@@ -209,7 +216,7 @@ def reference(items, robot=None, gait: GaitConfig | None = None) -> Reference:
         stance = REFERENCE_HEIGHT if robot is None else robot.nominal_height
         rows.append(dict(height=stance if t.height is None else t.height, velocity=t.speed, stepping=float(t.stepping),
                          lateral=t.lateral_speed, yaw_rate=t.yaw_rate, bounce=float(gaits.gait(t.gait).flight),
-                         wbc_scale=(1.0,) * 4, gravity=tuple(terrain.gravity(t.slope, t.cross_slope)), stairs=terrain.stairs(t, reach), **n))
+                         wbc_scale=(1.0,) * 4, mpc=float(t.planner == "mpc"), gravity=tuple(terrain.gravity(t.slope, t.cross_slope)), stairs=terrain.stairs(t, reach), **n))
     arr = lambda k: jnp.asarray(rows[0][k] if single else [r[k] for r in rows], dtype=float)  # noqa: E731
     return Reference(**{k: arr(k) for k in Reference._fields})
 

@@ -53,7 +53,7 @@ from .. import metrics as mt
 from ..control import planner as pl
 from ..control.planner import GaitConfig
 from ..control.qp import converged
-from ..control.step import Controller, control_step, controller
+from ..control.step import Controller, control_step, controller, initial_state as control_state
 from ..export import export_design
 from ..files import atomic, strict
 from ..model import loops
@@ -127,14 +127,14 @@ class ValidationResult:
 # --------------------------------------------------------------------------- controller
 
 
-@partial(jax.jit, static_argnames=("consistent",))
-def _control(ctrl: Controller, q, u, t, ps, consistent: bool):
+@partial(jax.jit, static_argnames=("consistent", "replan"))
+def _control(ctrl: Controller, q, u, t, ps, consistent: bool, replan: bool = True):
     """One step of exactly what `simulate` does inside its scan (after the loop-consistent state
     mapping when `consistent`): (τ, planner state, diagnostics). The controller bundle is an
     argument, so every design of a robot reuses one compilation."""
     if consistent:
         q, u = loops.consistent_state(ctrl.topo, ctrl.geom, q, u)
-    _, tg, out, ps = control_step(ctrl, q, u, t, ps)
+    _, tg, out, ps = control_step(ctrl, q, u, t, ps, replan)
     diag = {
         "contact": tg.contact, "base_ref": tg.base.pos, "base_vel_ref": tg.base.vel, "udot": out.udot,
         "lam": out.lam_feet, "feet_ref": tg.feet_pos, "range_violation": ctrl.topo.range_violation(q),
@@ -200,7 +200,7 @@ def validate(problem: Problem, p, task=0, settings: Settings = Settings(), pertu
     pj = jnp.asarray(p)
     ref = jax.tree_util.tree_map(lambda a: a[0], problem.reference(pj))
     ctrl = controller(problem, robot.build(pj), ref, jnp.asarray(terrain.to_ground(d.qpos, d.qvel, *ground)[0][:3]))
-    ps = pl.planner_init(jnp.asarray(d.site_xpos[foot_site] @ R))
+    ps = control_state(ctrl, jnp.asarray(d.site_xpos[foot_site] @ R))
     warn0 = warnings(d)
     drv, dofs = ctrl.geom.drive, np.asarray(topo.actuated_dofs)
     coulomb = None if drv is None or not np.any(np.asarray(drv.friction)) else np.asarray(drv.friction)
@@ -225,7 +225,9 @@ def validate(problem: Problem, p, task=0, settings: Settings = Settings(), pertu
         if not (np.isfinite(q).all() and np.isfinite(u).all()):
             fell, fall_time, cause = True, t, f"MuJoCo state became non-finite at t = {t:.3f} s"
             break
-        tau, ps, diag = _control(ctrl, jnp.asarray(q), jnp.asarray(u), t, ps, consistent=s.loop_consistent_state)
+        replan = ctrl.mpc is None or k % ctrl.mpc.every == 0  # the MPC's rate, as in our rollout
+        tau, ps, diag = _control(ctrl, jnp.asarray(q), jnp.asarray(u), t, ps, consistent=s.loop_consistent_state,
+                                 replan=replan)
         tau, diag = np.asarray(tau), {kk: np.asarray(v) for kk, v in diag.items()}
         why = _fall_check(q, diag, tau, t, s.fall, float(pitch_ref(diag["base_ref"][0])) if pitch_ref else 0.0)
         if why:
