@@ -27,6 +27,7 @@ from typing import NamedTuple
 
 import jax
 import jax.numpy as jnp
+import numpy as np
 
 from ..model import spatial as sp
 from . import planner as pl
@@ -37,13 +38,21 @@ from .qp import QP, solve_qp
 class MPCConfig:
     """The MPC's horizon and weights (SI units): Cheetah 3's horizon (10 steps of ~30 ms) and state
     weights (roll, pitch, yaw; x, y, z; ω; ċ) but for roll and pitch (1 and 5, not 0.25: Dog V2's
-    bound pitched 5.9° with theirs, 3.4° with these, measured) and α, the force regularization per N²
-    (1e-8: at their 4e-5 the plan traded 1–2° of pitch at rest for sharing the weight evenly)."""
+    bound pitched 5.9° with theirs, 3.4° with these, measured), x and y (5, not 2: its stride speed
+    missed by 0.053 m/s, 0.050 with 5) and α, the force regularization per N² (1e-8: at their 4e-5
+    the plan traded 1–2° of pitch at rest for sharing the weight evenly)."""
 
-    horizon: int = 10  # steps
     every: int = 4  # control steps per MPC step: dt = 4 h = 33 ms, re-planned at that rate
+    # MPC steps that share one force vector (move blocking), summing to the horizon: the first two
+    # steps their own, then pairs (Dog V2's pronk: 15 mm off its height with every step its own force
+    # at 7.9 ms a plan, 28 mm with pairs throughout at 1.7 ms; measured)
+    blocks: tuple = (1, 1, 2, 2, 2, 2)
+
+    @property
+    def horizon(self) -> int:
+        return sum(self.blocks)
     w_rpy: tuple = (1.0, 5.0, 10.0)
-    w_pos: tuple = (2.0, 2.0, 50.0)
+    w_pos: tuple = (5.0, 5.0, 50.0)
     w_omega: tuple = (0.0, 0.0, 0.3)
     w_vel: tuple = (0.2, 0.2, 0.1)
     alpha: float = 1e-8
@@ -132,31 +141,36 @@ def solve(c, D, q, u, t, tg: pl.Targets) -> Plan:
                      jnp.where(first[..., None], tg.foothold[None], hips))
     r = feet - com_ref[:, None, :]  # (n, nf, 3)
 
+    # x_{k+1} = A x_k + B_k f_k + d with A = I + N, N² = 0 (N: Θ ← dt R_zᵀ ω, c ← dt ċ), so A^m = I + m N
+    # and x_k = x₀ + k (N x₀ + d) + k(k−1)/2 N d + Σ_{j<k} (I + (k−1−j) N) B_j f_j in closed form
     Rz = _rz(psi)
     Iw_inv = jnp.linalg.inv(R @ b.inertia @ R.T)
     eye = jnp.eye(3)
-    A = jnp.eye(12).at[0:3, 6:9].set(dt * Rz.T).at[3:6, 9:12].set(dt * eye)
+    N = jnp.zeros((12, 12)).at[0:3, 6:9].set(dt * Rz.T).at[3:6, 9:12].set(dt * eye)
     d = jnp.concatenate([jnp.zeros(3), 0.5 * dt**2 * g, jnp.zeros(3), dt * g])
-
-    def B(k):  # (12, 3 nf)
-        ang = jnp.einsum("ij,fjk->fik", Iw_inv, jax.vmap(sp.skew)(r[k])) * contact[k][:, None, None]  # (nf, 3, 3)
-        lin = contact[k][:, None, None] * eye / b.mass
-        cols = jnp.concatenate([0.5 * dt**2 * jnp.einsum("ij,fjk->fik", Rz.T, ang), 0.5 * dt**2 * lin,
-                                dt * ang, dt * lin], axis=1)  # (nf, 12, 3)
-        return jnp.moveaxis(cols, 0, 1).reshape(12, 3 * nf)
-
-    nF = 3 * nf * n
-    S, x, Gam, phi = jnp.zeros((12, nF)), x0, [], []
-    for k in range(n):  # x_{k+1} = A x_k + B_k f_k + d
-        S = (A @ S).at[:, 3 * nf * k:3 * nf * (k + 1)].add(B(k))
-        x = A @ x + d
-        Gam.append(S)
-        phi.append(x)
-    Gam, phi = jnp.concatenate(Gam), jnp.concatenate(phi)
+    ang = jnp.einsum("ij,kfjl->kfil", Iw_inv, jax.vmap(jax.vmap(sp.skew))(r)) * contact[..., None, None]  # (n, nf, 3, 3)
+    lin = contact[..., None, None] * eye / b.mass
+    B = jnp.concatenate([0.5 * dt**2 * jnp.einsum("ij,kfjl->kfil", Rz.T, ang), 0.5 * dt**2 * lin, dt * ang, dt * lin],
+                        axis=2)  # (n, nf, 12, 3): B_k's columns, per foot
+    B = jnp.moveaxis(B, 1, 2).reshape(n, 12, 3 * nf)
+    k = jnp.arange(1, n + 1)[:, None]  # x_k for k = 1 … n
+    j = jnp.arange(n)[None, :]
+    lag = jnp.where(j < k, (k - 1 - j).astype(float), -1.0)  # A^lag B_j; −1: j ≥ k, no term
+    Gam = (lag >= 0)[..., None, None] * (B[None] + lag[..., None, None] * (N @ B)[None])  # (n, n, 12, 3 nf)
+    # the forces are held over blocks of steps (move blocking, `blocks`: the QP has one force vector a
+    # block, its cost an iteration ~ their number cubed), a block's force acting on the steps its foot is down
+    of = np.repeat(np.arange(len(cfg.blocks)), cfg.blocks)  # each step's block
+    nb = len(cfg.blocks)
+    Gam = jnp.einsum("kjrc,jb->kbrc", Gam, jnp.asarray(np.eye(nb)[of]))
+    nF = 3 * nf * nb
+    Gam = jnp.moveaxis(Gam, 2, 1).reshape(12 * n, nF)
+    kf = k.astype(float)
+    phi = (x0[None] + kf * (N @ x0 + d)[None] + 0.5 * kf * (kf - 1.0) * (N @ d)[None]).reshape(-1)
     W = jnp.tile(jnp.concatenate([jnp.asarray(v, float) for v in (cfg.w_rpy, cfg.w_pos, cfg.w_omega, cfg.w_vel)]), n)
+    down = jnp.stack([jnp.max(contact[of == j], axis=0) for j in range(nb)])  # (nb, nf): down in the block
     # α‖f − f_w‖², f_w the feet down sharing the weight: a regularization toward zero would trade the
     # horizon's end for smaller forces (the plan sagged: 245 N, then 23 N, under a 211 N dog at rest)
-    share = contact / jnp.maximum(jnp.sum(contact, axis=1, keepdims=True), 1.0)
+    share = down / jnp.maximum(jnp.sum(down, axis=1, keepdims=True), 1.0)
     f_w = (-b.mass * share[..., None] * g).reshape(-1)
     Q = Gam.T @ (W[:, None] * Gam) + cfg.alpha * jnp.eye(nF)
     cvec = Gam.T @ (W * (phi - xref.reshape(-1))) - cfg.alpha * f_w
@@ -164,7 +178,7 @@ def solve(c, D, q, u, t, tg: pl.Targets) -> Plan:
     mu, fmax = c.wbc.mu, cfg.max_normal * b.mass * jnp.linalg.norm(g)
     cone = jnp.array([[1.0, 0.0, -mu], [-1.0, 0.0, -mu], [0.0, 1.0, -mu], [0.0, -1.0, -mu], [0.0, 0.0, -1.0],
                       [0.0, 0.0, 1.0]])
-    on = contact.reshape(-1)  # (n nf,)
+    on = down.reshape(-1)  # (nb nf,)
     G = jnp.kron(jnp.diag(on), cone)  # a foot the schedule lifts: rows 0 ≤ 1
     lim = jnp.where(on[:, None] > 0.5, jnp.array([0.0, 0.0, 0.0, 0.0, 0.0, 1.0]) * fmax, 1.0).reshape(-1)
     sol = solve_qp(QP(Q, cvec, jnp.zeros((0, nF)), jnp.zeros(0), G, lim), iterations=cfg.qp_iterations,

@@ -113,6 +113,9 @@ class _Factors(NamedTuple):
 
 def _basis(Q, A, G):
     m = A.shape[0]
+    if m == 0:  # no equalities (control/mpc.py's QP): Z = I, and no n × n products to form
+        n = Q.shape[0]
+        return _Basis(jnp.zeros((n, 0), Q.dtype), jnp.eye(n, dtype=Q.dtype), jnp.zeros((0, 0), Q.dtype), Q, G)
     U, R = jnp.linalg.qr(A.T, mode="complete")
     Y, Z = U[:, :m], U[:, m:]
     return _Basis(Y, Z, R[:m], Z.T @ Q @ Z, G @ Z)
