@@ -177,3 +177,46 @@ def test_run_file_takes_a_task_file_and_control_parameters(tmp_path):
     back = load_config(json.loads(json.dumps(run_config(cfg, tmp_path))), str(tmp_path / "config.json"))
     assert isinstance(back, RunConfig) and back.spec == cfg.spec and back.robot is cfg.robot
     np.testing.assert_array_equal(back.p0, cfg.p0)
+
+
+def test_jump_reference():
+    """A jump's base reference is C¹ with its rate and acceleration the time derivatives of its height,
+    ballistic (z̈ = −g) exactly while every foot is off the ground, and its apex the task's jump_height
+    above the stance height; no foot lifts but in the flight."""
+    t = tk.Task("j", None, 0.0, "jump", 1.0, jump_height=0.12)
+    ref = tk.reference(t)
+    base0 = jnp.array([0.0, 0.0, 0.48])
+    br = jax.jit(lambda s: pl.base_reference(s, ref, CFG, base0))
+    ts = jnp.linspace(0.0, 3.0, 30001)
+    b = jax.vmap(br)(ts)
+    z, vz, az = (np.asarray(a)[:, 2] for a in (b.pos, b.vel, b.acc))
+    dt = float(ts[1] - ts[0])
+    np.testing.assert_allclose(np.diff(z) / dt, 0.5 * (vz[1:] + vz[:-1]), atol=2e-3)  # (a jump in z̈ at the push)
+    assert np.abs(np.diff(vz)).max() < 20 * dt  # ż continuous: |z̈| ≤ 20 m/s²
+    c, _ = jax.vmap(lambda s: pl.contact_schedule(s, ref, CFG))(ts)
+    c = np.asarray(c)
+    flight = c.sum(1) == 0
+    assert np.all((c.sum(1) == 0) | (c.sum(1) == 4)) and flight.any()
+    np.testing.assert_allclose(az[flight], -9.81, atol=1e-12)
+    np.testing.assert_allclose(z.max() - 0.48, 0.12, atol=1e-6)
+    np.testing.assert_allclose(z[-1], 0.48, atol=1e-12)  # standing again
+    H = 0.12 - tk.JUMP_EXTENSION
+    np.testing.assert_allclose(flight.sum() * dt, 2 * np.sqrt(2 * H / 9.81), atol=2 * dt)
+    np.testing.assert_allclose(float(pl.swing_time(ref)), 2 * np.sqrt(2 * H / 9.81), rtol=1e-12)
+
+
+@pytest.mark.parametrize("kw, culprit", [
+    (dict(gait="jump"), "a jump needs jump_height > 0"),
+    (dict(gait="trot", jump_height=0.1), "is for gait"),
+    (dict(gait="jump", jump_height=0.1, speed=0.3), "a jump cannot move"),
+])
+def test_bad_jumps(kw, culprit):
+    with pytest.raises(ConfigError, match=culprit):
+        tk.Task(**{"name": "j", "height": None, "speed": 0.0, "weight": 1.0, **kw})
+
+
+def test_jump_must_clear_the_take_off_and_fit():
+    with pytest.raises(ConfigError, match="not above the take-off"):
+        tk.reference(tk.Task("j", None, 0.0, "jump", 1.0, jump_height=0.03))
+    with pytest.raises(ConfigError, match="ends at"):
+        tk.reference(tk.Task("j", None, 0.0, "jump", 1.0, jump_height=0.12, duration=1.0))

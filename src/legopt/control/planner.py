@@ -101,6 +101,9 @@ class Reference(NamedTuple):
     stairs: jax.Array         # (5,) rise, run, count, at of the stairs ahead (`ground_height`; count 0: none)
                               # and reach, the hips' half spacing along the body (`stairs_pose`)
     mpc: jax.Array = 0.0      # 1.0: the WBC tracks the centroidal MPC's forces (control/mpc.py; a Problem with `mpc`)
+    jump: jax.Array = (0.0, 0.0, 0.0, 0.0)  # (4,) a vertical jump (`jump_profile`): its flight's rise H (0: none),
+                              # the crouch's depth and the take-off's extension below and above the stance height,
+                              # m, and the crouch's duration, s
 
 
 def stance_time(spec: Reference):
@@ -108,7 +111,68 @@ def stance_time(spec: Reference):
 
 
 def swing_time(spec: Reference):
-    return (1.0 - spec.duty_factor) * spec.stride_period
+    """A swing's duration; a jump's swing is its flight."""
+    periodic = (1.0 - spec.duty_factor) * spec.stride_period
+    jump = jnp.asarray(spec.jump)
+    return jnp.where(jump[0] > 0, _jump_times(spec)[1], periodic)
+
+
+def _jump_times(spec: Reference):
+    """(push-off time, flight time, take-off speed, push-off acceleration) of a jump: a constant
+    acceleration a from the crouch's bottom to the take-off height (d + e, from rest) reaches the take-off
+    speed v0 = √(2 g H) of a flight that rises H (g along the ground's normal)."""
+    jump = jnp.asarray(spec.jump)
+    H = jnp.where(jump[0] > 0, jump[0], 1.0)  # (no jump: finite numbers, unused)
+    g = -spec.gravity[2]
+    v0 = jnp.sqrt(2.0 * g * H)
+    a = v0**2 / (2.0 * (jump[1] + jump[2]))
+    return v0 / a, 2.0 * v0 / g, v0, a
+
+
+def jump_phases(t, spec: Reference, cfg: GaitConfig):
+    """The jump's segment boundaries after the settle: crouch, push-off, flight, landing, rise, standing."""
+    jump = jnp.asarray(spec.jump)
+    Tp, Tf, _, _ = _jump_times(spec)
+    t1 = cfg.settle_time
+    t2 = t1 + jump[3]
+    t3 = t2 + Tp
+    t4 = t3 + Tf
+    t5 = t4 + Tp
+    return t1, t2, t3, t4, t5, t5 + jump[3]
+
+
+def jump_profile(t, spec: Reference, cfg: GaitConfig):
+    """Height offset of a vertical jump from the stance height, its rate and acceleration: a quintic
+    crouch by d, a push-off at constant acceleration to the take-off height e above the stance height,
+    a ballistic flight that rises H more (the base's apex e + H above its stance height: the task's
+    jump_height), a landing that brakes at the push-off's acceleration to the crouch's depth, a quintic
+    rise back. Zero where the task has no jump."""
+    jump = jnp.asarray(spec.jump)
+    d, e, Tc = jump[1], jump[2], jump[3]
+    Tc = jnp.where(Tc > 0, Tc, 1.0)
+    _, _, v0, a = _jump_times(spec)
+    g = -spec.gravity[2]
+    t1, t2, t3, t4, t5, _ = jump_phases(t, spec, cfg)
+    S, dS, ddS, _ = _smootherstep((t - t1) / Tc)
+    R, dR, ddR, _ = _smootherstep((t - t5) / Tc)
+    tp, tf, tl = t - t2, t - t3, t - t4
+    segments = [  # (z, ż, z̈) on each segment, in order
+        (-d * S, -d * dS / Tc, -d * ddS / Tc**2),
+        (-d + 0.5 * a * tp**2, a * tp, a + 0.0 * tp),
+        (e + v0 * tf - 0.5 * g * tf**2, v0 - g * tf, -g + 0.0 * tf),
+        (e - v0 * tl + 0.5 * a * tl**2, -v0 + a * tl, a + 0.0 * tl),
+        (-d + d * R, d * dR / Tc, d * ddR / Tc**2),
+    ]
+    k = (t >= t2).astype(int) + (t >= t3) + (t >= t4) + (t >= t5)
+    out = [jnp.choose(k, [sg[i] for sg in segments], mode="clip") for i in range(3)]
+    return tuple(jnp.where(jump[0] > 0, x, 0.0) for x in out)
+
+
+def in_flight(t, spec: Reference, cfg: GaitConfig):
+    """(flag, phase): whether a jump's flight is on at t, and how far through it."""
+    _, _, t3, t4, _, _ = jump_phases(t, spec, cfg)
+    on = (jnp.asarray(spec.jump)[0] > 0) & (t >= t3) & (t < t4)
+    return on, jnp.clip((t - t3) / (t4 - t3), 0.0, 1.0)
 
 
 # --------------------------------------------------------------------------- schedule
@@ -131,7 +195,8 @@ def contact_schedule(t, spec: Reference, cfg: GaitConfig = GaitConfig()):
     stance = settling | (phase < spec.duty_factor) | jnp.logical_not(jnp.asarray(spec.stepping, bool))
     contact = jnp.where(stance, ones, 0.0)
     swing_phase = jnp.where(stance, 0.0, (phase - spec.duty_factor) / (1.0 - spec.duty_factor))
-    return contact, jnp.clip(swing_phase, 0.0, 1.0)
+    flight, flight_phase = in_flight(t, spec, cfg)  # a jump: every foot off the ground in its flight
+    return jnp.where(flight, 0.0, contact), jnp.clip(jnp.where(flight, flight_phase, swing_phase), 0.0, 1.0)
 
 
 # ---------------------------------------------------------------------- Catmull-Rom
@@ -265,6 +330,8 @@ def base_reference(t, spec: Reference, cfg: GaitConfig, base0) -> BaseTarget:
     dz = spec.height - base0[2]
     bz, bvz, baz = bounce_profile(t, spec, cfg)
     z, vz, az = base0[2] + dz * Sz + bz, dz * dSz / T + bvz, dz * ddSz / T ** 2 + baz
+    jz, jvz, jaz = jump_profile(t, spec, cfg)
+    z, vz, az = z + jz, vz + jvz, az + jaz
 
     tv = t - cfg.settle_time
     Sv, dSv, _, Iv = _smootherstep(tv / T)
@@ -503,6 +570,12 @@ def plan(c, state: PlannerState, t, base_vel, hip_pos_world, feet_pos):
     s0 = liftoff_phase[:, None]
     phases = jnp.stack([phase_at(-h, 0.0), swing_phase, phase_at(h, 1.0)], axis=1)    # (4, 3)
     x = swing_trajectory(liftoff_pos, foothold, jnp.clip((phases - s0) / (1.0 - s0), 0.0, 1.0), spec)[0]
+    # a jump's feet rise with the base through the flight, the legs as they took off: the base's
+    # reference then stays the CoM's ballistic path (legs drawn up under a flying body lower it:
+    # Dog V2's 0.10 m jump peaked 17 mm under its reference with Catmull-Rom swings, measured)
+    rise = jnp.stack([jnp.maximum(jump_profile(t + dt, spec, cfg)[0] - jnp.asarray(spec.jump)[2], 0.0)
+                      for dt in (-h, 0.0, h)])
+    x = x.at[:, :, 2].set(jnp.where(jnp.asarray(spec.jump)[0] > 0, liftoff_pos[:, 2:3] + rise, x[:, :, 2]))
     sw_pos, sw_vel, sw_acc = x[:, 1], (x[:, 1] - x[:, 0]) / h, (x[:, 2] - 2.0 * x[:, 1] + x[:, 0]) / h ** 2
 
     down = is_down[:, None]

@@ -17,6 +17,8 @@ says why they are what they are); the others follow the animal gaits they are na
 * bound — the front pair, then the hind pair, at a 0.3 s stride (docs/results.md: what fails);
 * pronk — all four together, with a flight phase: the base follows a ballistic height profile
           (planner.bounce_profile), so a duty factor well above ½ keeps the flight short;
+* jump  — a vertical jump: all four feet down but in one flight after a crouch and a push-off
+          (planner.jump_profile), the base's apex `jump_height` above its stance height;
 * stand — no foot lifts.
 """
 
@@ -37,6 +39,7 @@ class Gait:
     min_duty: float = 0.0  # a duty factor the gait needs at least (walk: three feet always down)
     flight: bool = False  # all feet leave the ground together: the base bounces
     stepping: bool = True
+    jump: bool = False  # one flight after a crouch (a task's jump_height), the feet down otherwise
 
     def phase_offsets(self, feet: int = 4) -> tuple[float, ...]:
         """The offsets of `feet` feet in pairs from the front, left first."""
@@ -48,6 +51,7 @@ class Gait:
 
 GAITS = {
     "stand": Gait(lambda i, s, n: 0.0, stepping=False),
+    "jump": Gait(lambda i, s, n: 0.0, stepping=False, jump=True),
     # HL, FL, HR, FR a quarter stride apart on four legs: each side's feet from the hind one forward
     "walk": Gait(lambda i, s, n: s / 2 - (n - 1 - i) / (2 * n), duty_factor=0.8, stride_period=1.0, min_duty=0.75),
     "trot": Gait(lambda i, s, n: (i + s) / 2),  # the diagonals; on six legs the tripods

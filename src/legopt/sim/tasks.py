@@ -48,7 +48,7 @@ class Task:
     name: str
     height: float | None  # base height reference after the ramp, m (None: the robot's stance height)
     speed: float  # forward speed reference after the ramp, m/s (along the base's heading)
-    gait: str  # sim/gaits.py: stand, walk, trot, pace, bound, pronk
+    gait: str  # sim/gaits.py: stand, walk, trot, pace, bound, pronk, jump
     weight: float  # weight of the task in the objective
     lateral_speed: float = 0.0  # m/s, to the base's left
     yaw_rate: float = 0.0  # rad/s (a turning gait: the path is an arc of radius speed / yaw_rate)
@@ -63,6 +63,7 @@ class Task:
     stairs_count: int = 1  # steps (1: a single step up or down)
     stairs_at: float = 0.5  # m: the first riser, ahead of the base's start along the heading
     planner: str = "heuristic"  # "mpc": the WBC tracks a centroidal MPC's forces (control/mpc.py)
+    jump_height: float = 0.0  # m: a jump's apex of the base above its stance height (gait "jump")
 
     def __post_init__(self):
         where = f"task {self.name}"
@@ -86,7 +87,12 @@ class Task:
         if self.duration is not None and steps_of(self.duration) < 1:
             raise ConfigError(f"{where}: duration = {self.duration:g} s is shorter than one step ({H} s)")
         if not self.stepping and (self.speed or self.lateral_speed or self.yaw_rate):
-            raise ConfigError(f"{where}: a stand cannot move (speed, lateral_speed and yaw_rate must be 0)")
+            raise ConfigError(f"{where}: a {self.gait} cannot move (speed, lateral_speed and yaw_rate must be 0)")
+        _finite(where, "jump_height", self.jump_height)
+        if gaits.gait(self.gait).jump != (self.jump_height > 0):
+            raise ConfigError(f"{where}: " + ("a jump needs jump_height > 0 (m, the base's apex above its stance height)"
+                                              if self.gait == "jump" else
+                                              f"jump_height = {self.jump_height:g} is for gait = \"jump\""))
 
     @property
     def stepping(self) -> bool:
@@ -100,6 +106,11 @@ class Task:
 # "heuristic": the base follows the planner's open-loop reference (control/planner.py); "mpc": the
 # WBC also tracks the ground forces a convex centroidal MPC plans over the next 0.33 s (control/mpc.py)
 PLANNERS = ("heuristic", "mpc")
+
+# A jump at the dogs' scale (× k in length, √k in time, like the gaits): the crouch's depth and the
+# take-off's extension, below and above the stance height, m, and the crouch's duration, s
+# (control/planner.jump_profile). Dog V2's legs reach 0.10 m beyond its stance height.
+JUMP_CROUCH, JUMP_EXTENSION, JUMP_CROUCH_TIME = 0.08, 0.04, 0.3
 
 TABLE_I = (
     Task("stand", 0.48, 0.0, "stand", 0.17),
@@ -214,11 +225,31 @@ def reference(items, robot=None, gait: GaitConfig | None = None) -> Reference:
     for t in ts:
         n = planner_numbers(t, robot, gait)
         stance = REFERENCE_HEIGHT if robot is None else robot.nominal_height
+        jump = _jump(t, robot)
         rows.append(dict(height=stance if t.height is None else t.height, velocity=t.speed, stepping=float(t.stepping),
                          lateral=t.lateral_speed, yaw_rate=t.yaw_rate, bounce=float(gaits.gait(t.gait).flight),
-                         wbc_scale=(1.0,) * 4, mpc=float(t.planner == "mpc"), gravity=tuple(terrain.gravity(t.slope, t.cross_slope)), stairs=terrain.stairs(t, reach), **n))
+                         wbc_scale=(1.0,) * 4, mpc=float(t.planner == "mpc"), jump=jump, gravity=tuple(terrain.gravity(t.slope, t.cross_slope)), stairs=terrain.stairs(t, reach), **n))
     arr = lambda k: jnp.asarray(rows[0][k] if single else [r[k] for r in rows], dtype=float)  # noqa: E731
     return Reference(**{k: arr(k) for k in Reference._fields})
+
+
+def _jump(t: Task, robot=None) -> tuple[float, float, float, float]:
+    """The planner's jump row (flight rise H, crouch, extension, crouch time) of task t at the robot's
+    scale, checked: the apex must lie above the take-off and the jump end within the task's duration."""
+    if not t.jump_height:
+        return (0.0, 0.0, 0.0, 0.0)
+    k = _scale(robot)
+    d, e, tc = JUMP_CROUCH * k, JUMP_EXTENSION * k, JUMP_CROUCH_TIME * math.sqrt(k)
+    rise = t.jump_height - e
+    if rise <= 0:
+        raise ConfigError(f"task {t.name}: jump_height = {t.jump_height:g} m is not above the take-off, {e:.3f} m over "
+                          f"the stance height at this robot's scale")
+    v0 = math.sqrt(2 * 9.81 * rise)
+    tp = 2 * (d + e) / v0
+    end = GaitConfig().settle_time + 2 * (tc + tp) + 2 * v0 / 9.81
+    if end > t.steps * H:
+        raise ConfigError(f"task {t.name}: its jump ends at {end:.2f} s, after the task's {t.steps * H:.2f} s")
+    return (rise, d, e, tc)
 
 
 def weights(items) -> tuple[float, ...]:

@@ -24,7 +24,8 @@ SETTLE_CHECK = 0.5  # tracking figures count from this time on, s
 # more than this, fell (MuJoCo's validation stops there: validate.loop.FallCriteria).
 FALL_HEIGHT_M = 0.05
 FALL_ROLL_PITCH_DEG = 30.0
-STATUSES = ("tracked", "diverged", "fell")  # what a simulated task's figures say of it
+STATUSES = ("tracked", "diverged", "fell")
+FLIGHT_CLEARANCE_M = 1e-3  # every foot this far above the ground: in flight (a jump's figures)  # what a simulated task's figures say of it
 
 
 def stride_speeds(rec, gait: GaitConfig, h: float = H, stride_period: float | None = None):
@@ -148,6 +149,12 @@ def tracking(rec, problem, i: int, stride_period: float | None = None) -> dict:
     }
     if spec.yaw_rate or spec.lateral_speed:
         figures["heading_error_max_deg"] = heading_error_max_deg(rec, spec, gait, k0)
+    if spec.jump_height:  # the apex above the stance height, and how long every foot was off the ground
+        stance = float(np.asarray(problem.refs.height)[i])
+        figures["jump_height_m"] = float(q[:, 2].max() - stance)
+        figures["jump_height_target_m"] = float(spec.jump_height)
+        figures["jump_height_error"] = figures["jump_height_m"] / spec.jump_height - 1.0
+        figures["flight_time_s"] = float(h * (above.min(axis=-1) > FLIGHT_CLEARANCE_M).sum())
     strides = stride_speeds(rec, gait, h, stride_period) if spec.stepping else []
     if strides:  # whole strides only: a short run may hold none
         # tolerance: 10 % of the target speed; stepping in place gets 10 % of the nominal trot's speed
