@@ -12,7 +12,7 @@ import mujoco
 import numpy as np
 import pytest
 
-from helpers import central_difference
+from helpers import assert_one_line_error, central_difference
 from legopt.cli import main
 from legopt.control import mpc as mp
 from legopt.control import planner as pl
@@ -165,3 +165,15 @@ def test_bound_and_pronk_in_both_engines(capsys):
     assert main(["validate", "--robot", "dog-v2", "--tasks", str(DYNAMIC), "--task", "jump", "--json"]) == 0
     v = json.loads(capsys.readouterr().out)["tasks"]["jump"]
     assert not v["fell"] and abs(v["tracking"]["jump_height_error"]) < 0.1
+
+
+@pytest.mark.parametrize("body, culprit", [
+    ('gait = "bound"\nspeed = 0.4\nplanner = "mcp"', "unknown planner 'mcp'"),
+    ('gait = "jump"', "a jump needs jump_height > 0"),
+    ('gait = "jump"\njump_height = 0.03', "not above the take-off"),
+])
+def test_bad_dynamic_tasks_through_the_command(tmp_path, capsys, body, culprit):
+    """A task file with a bad planner or jump: one line naming it, exit code 2, before any rollout."""
+    f = tmp_path / "tasks.toml"
+    f.write_text('[[task]]\nname = "t"\n' + body + "\n")
+    assert_one_line_error(main, ["evaluate", "--robot", "dog-v2", "--tasks", str(f)], capsys, culprit)
