@@ -14,7 +14,8 @@ transitions, and those are driven by time alone, so every output is piecewise
 smooth in the state and its derivative is the physically meaningful one (e.g. a
 foot that lands elsewhere really does move the later stance target and the next
 swing's start). Over stairs (`ground_height`, `stairs_pose`) one more is driven by the
-state: the tread a swing aims at, chosen from the predicted foothold at lift-off.
+state: the tread a swing aims at, chosen from the predicted foothold at lift-off. Rough ground
+(`rough_height`, `rough_pose`) is smooth and adds none.
 """
 from __future__ import annotations
 
@@ -29,7 +30,7 @@ __all__ = [
     "GaitConfig", "Reference", "stance_time", "swing_time",
     "contact_schedule", "catmull_rom", "catmull_rom_padded",
     "BaseTarget", "base_reference", "raibert_foothold", "swing_trajectory",
-    "ground_height", "tread_of", "on_tread", "smooth_stairs", "stairs_pose",
+    "ground_height", "tread_of", "on_tread", "smooth_stairs", "stairs_pose", "rough_height", "terrain_height", "rough_pose",
     "PlannerState", "Targets", "planner_init", "plan",
 ]
 
@@ -104,6 +105,9 @@ class Reference(NamedTuple):
     jump: jax.Array = (0.0, 0.0, 0.0, 0.0)  # (4,) a vertical jump (`jump_profile`): its flight's rise H (0: none),
                               # the crouch's depth and the take-off's extension below and above the stance height,
                               # m, and the crouch's duration, s
+    rough: jax.Array = ((0.0,) * 4,) * 8  # (K, 4) rough ground's sinusoids (amplitude, kx, ky, phase; `rough_height`)
+    rough_span: jax.Array = (0.0, 1.0, 0.0, 0.0)  # (4,) where it fades in and over what length, and the
+                              # hips' half spacings along and across the body (`rough_pose`)
 
 
 def stance_time(spec: Reference):
@@ -349,6 +353,10 @@ def base_reference(t, spec: Reference, cfg: GaitConfig, base0) -> BaseTarget:
     # over stairs the base rises and pitches with the treads under its hips (`stairs_pose`)
     (hs, dhs, ddhs), (th, dth, ddth) = stairs_pose(x, vx, ax, spec.stairs)
     z, vz, az = z + hs, vz + dhs, az + ddhs
+    # over rough ground it rises with the mean ground under its hips, level (`rough_pose`)
+    hr, dhr, ddhr = rough_pose(jnp.stack([x, y, psi]), jnp.stack([vx, vy, W * Sv]),
+                               jnp.stack([ax, ay, W * dSv / T]), spec)
+    z, vz, az = z + hr, vz + dhr, az + ddhr
     # on a slope the base leans uphill of its feet over the settle (`plumb`), four feet down
     Sl, dSl, ddSl, _ = _smootherstep(t / cfg.settle_time)
     lx, ly = -plumb(spec)
@@ -417,6 +425,41 @@ def stairs_pose(x, vx, ax, stairs):
     return z, (-jnp.arctan(s), -ds * k, -dds * k + 2.0 * s * ds * ds * k * k)
 
 
+# ------------------------------------------------------------------------ rough ground
+
+def rough_height(xy, rough, span):
+    """Height of rough ground at xy (..., 2) (the ground frame) above the start's ground: the sum of the
+    sinusoids rough (..., K, 4) (amplitude, kx, ky, phase), faded in from x = span[0] over span[1] by a
+    quintic (sim/terrain.py). Exactly 0 on the flat (amplitudes 0)."""
+    wave = jnp.sum(rough[..., 0] * jnp.sin(jnp.sum(xy[..., None, :] * rough[..., 1:3], axis=-1) + rough[..., 3]), axis=-1)
+    return _smootherstep((xy[..., 0] - span[..., 0]) / span[..., 1])[0] * wave
+
+
+def terrain_height(xy, stairs, rough, span):
+    """Height of the ground at xy (..., 2) above the start's: the stairs' tread (`ground_height`) and the
+    rough ground (`rough_height`), a Reference's rows stairs, rough and rough_span broadcast to xy's."""
+    return ground_height(xy[..., 0], stairs) + rough_height(xy, rough, span)
+
+
+def rough_pose(path, dpath, ddpath, spec: Reference):
+    """The base's rise over rough ground at path = (x, y, ψ) (its d/dt dpath and d²/dt² ddpath): the mean
+    ground under the corners of the hips' rectangle (rough_span[2] along the heading, rough_span[3]
+    across), as (value, d/dt, d²/dt²). The base stays level: the legs take the ground's tilt."""
+    along, across = spec.rough_span[2], spec.rough_span[3]
+    dx, dy = jnp.array([1.0, 1.0, -1.0, -1.0]) * along, jnp.array([1.0, -1.0, 1.0, -1.0]) * across
+
+    def mean(s):
+        c, sn = jnp.cos(s[2]), jnp.sin(s[2])
+        corners = jnp.stack([s[0] + c * dx - sn * dy, s[1] + sn * dx + c * dy], axis=-1)
+        return jnp.mean(rough_height(corners, spec.rough, spec.rough_span))
+
+    def rate(s):
+        return jax.jvp(mean, (s,), (dpath,))
+
+    z, dz = rate(path)
+    return z, dz, jax.jvp(lambda s: rate(s)[1], (path,), (dpath,))[1] + jax.jvp(mean, (path,), (ddpath,))[1]
+
+
 # ------------------------------------------------------------------- feet, footholds
 
 def plumb(spec: Reference):
@@ -458,10 +501,14 @@ def swing_trajectory(liftoff, foothold, swing_phase, spec: Reference):
     rises monotonically to exactly swing_height.  The derivatives treat F as fixed
     over the step; at steady state the Raibert prediction keeps F (nearly) still.
     Over stairs the apex stands swing_height above the higher of L and F, right above the
-    edge the swing crosses (`_stairs_apex`).
+    edge the swing crosses (`_stairs_apex`); over rough ground it rises, beside, by the ground's
+    bulge halfway over the chord LF (smooth in L and F: `rough_height`).
     """
     lift = jnp.zeros(3, liftoff.dtype).at[2].set(spec.swing_height)
-    apex = jnp.where(spec.stairs[2] > 0, _stairs_apex(liftoff, foothold, spec.stairs), 0.5 * (liftoff + foothold)) + lift
+    mid = 0.5 * (liftoff + foothold)
+    bulge = rough_height(mid[:, :2], spec.rough, spec.rough_span) - 0.5 * (
+        rough_height(liftoff[:, :2], spec.rough, spec.rough_span) + rough_height(foothold[:, :2], spec.rough, spec.rough_span))
+    apex = jnp.where(spec.stairs[2] > 0, _stairs_apex(liftoff, foothold, spec.stairs), mid.at[:, 2].add(bulge)) + lift
     points = jnp.stack([apex, liftoff, apex, foothold, apex], axis=1)     # (4, 5, 3)
     pos, dpos, ddpos = jax.vmap(catmull_rom_padded)(points, swing_phase)
     sdot = 1.0 / swing_time(spec)        # swing_phase is linear in time: no s-ddot term
@@ -554,7 +601,8 @@ def plan(c, state: PlannerState, t, base_vel, hip_pos_world, feet_pos):
     # foothold then) and kept through the swing, so the foothold moves within it, never across an edge.
     stairs = spec.stairs
     tread_z = lambda tread: state.ground_z + stairs[0] * jnp.clip(tread + 1.0, 0.0, stairs[2])  # noqa: E731
-    stance_pos = jnp.where(landed, feet_pos.at[:, 2].set(tread_z(state.tread)), state.stance_pos)
+    rough = lambda xy: rough_height(xy, spec.rough, spec.rough_span)  # noqa: E731 (and over rough ground, its height)
+    stance_pos = jnp.where(landed, feet_pos.at[:, 2].set(tread_z(state.tread) + rough(feet_pos[:, :2])), state.stance_pos)
     liftoff_phase = jnp.where(lifted[:, 0], swing_phase, state.liftoff_phase)
 
     time_to_touchdown = (1.0 - swing_phase) * swing_time(spec)
@@ -562,6 +610,12 @@ def plan(c, state: PlannerState, t, base_vel, hip_pos_world, feet_pos):
                                 state.ground_z, spec)
     tread = jnp.where(lifted[:, 0], tread_of(foothold[:, 0], stairs), state.tread)
     foothold = jnp.stack([on_tread(foothold[:, 0], tread, stairs), foothold[:, 1], tread_z(tread)], axis=1)
+    # over rough ground the foothold's height is the ground's under it, but on a swing's last two steps
+    # the ground's under the foot: its x, y trail the foothold (which moves with the measured velocity;
+    # the swing is soft there, deadbeat only in z), and aimed at the foothold's height it landed up to
+    # 1.5 mm off the ground at 8.7°, aimed here 0.2 mm (Dog V2, tasks/rough.toml, measured)
+    landing = (1.0 - contact) * contact_schedule(t + 2.0 * h, spec, cfg)[0]
+    foothold = foothold.at[:, 2].add(rough(jnp.where(landing[:, None] > 0.5, feet_pos[:, :2], foothold[:, :2])))
 
     def phase_at(dt, in_stance):   # swing phase at t + dt, `in_stance` where the foot is down then
         c, s = contact_schedule(t + dt, spec, cfg)
@@ -585,7 +639,7 @@ def plan(c, state: PlannerState, t, base_vel, hip_pos_world, feet_pos):
         feet_vel=jnp.where(down, 0.0, sw_vel),
         feet_acc=jnp.where(down, 0.0, sw_acc),
         contact=contact,
-        landing=(1.0 - contact) * contact_schedule(t + 2.0 * h, spec, cfg)[0],
+        landing=landing,
         foothold=foothold,
     )
     return PlannerState(liftoff_pos, stance_pos, contact, state.ground_z, liftoff_phase, tread), targets

@@ -30,10 +30,11 @@ def _f(x) -> str:
 
 
 def to_mjcf(topo: Topology, geom: Geometry, home_qpos=None, timestep: float = TIMESTEP, guides=(),
-            ground_quat=None, ground_z: float = 0.0, steps=()) -> str:
+            ground_quat=None, ground_z: float = 0.0, steps=(), hfield=None) -> str:
     """The MJCF of the tree; ground_quat (w, x, y, z): the ground plane turned so (a slope: sim/terrain.py;
     home_qpos is then already the world's); ground_z: the plane's height; steps: (centre, half-sizes) of
-    boxes on it (stairs), named ground_step_i and colliding as the plane does."""
+    boxes on it (stairs), named ground_step_i and colliding as the plane does; hfield: rough ground
+    (sim/terrain.hfield's nrow, ncol, elevation, pos, size), the geom ground_rough."""
     r = np.asarray(joint_positions(geom))
     sites = np.asarray(site_positions_local(geom))
     mass, com, inertia = (np.asarray(a) for a in (geom.mass, geom.com, geom.inertia))
@@ -103,6 +104,13 @@ def to_mjcf(topo: Topology, geom: Geometry, home_qpos=None, timestep: float = TI
     boxes = "".join(f'    <geom name="ground_step_{i}" type="box" pos="{_f(c)}" size="{_f(hs)}" contype="1" conaffinity="1" '
                     f'condim="3" friction="{FRICTION} 0.005 0.0001" rgba="0.7 0.75 0.7 1"/>\n'
                     for i, (c, hs) in enumerate(steps))
+    rough, asset = "", ""
+    if hfield is not None:
+        # MuJoCo rescales the elevation to [0, 1] and then by size[2]: the lowest point sits at pos z
+        asset = (f'  <asset>\n    <hfield name="ground_rough" nrow="{hfield["nrow"]}" ncol="{hfield["ncol"]}" '
+                 f'size="{_f(hfield["size"])}" elevation="{_f(np.ravel(hfield["elevation"]))}"/>\n  </asset>\n')
+        rough = (f'    <geom name="ground_rough" type="hfield" hfield="ground_rough" pos="{_f(hfield["pos"])}" contype="1" '
+                 f'conaffinity="1" condim="3" friction="{FRICTION} 0.005 0.0001" rgba="0.7 0.75 0.7 1"/>\n')
     key = ""
     if home_qpos is not None:
         key = f'  <keyframe>\n    <key name="home" qpos="{_f(home_qpos)}" qvel="{_f(np.zeros(topo.nv))}"/>\n  </keyframe>\n'
@@ -112,10 +120,10 @@ def to_mjcf(topo: Topology, geom: Geometry, home_qpos=None, timestep: float = TI
   <default>
     <geom contype="0" conaffinity="0"/>
   </default>
-  <worldbody>
+{asset}  <worldbody>
     <light pos="0 0 3" dir="0 0 -1"/>
     <geom name="ground" type="plane" size="0 0 0.05"{turn} contype="1" conaffinity="1" condim="3" friction="{FRICTION} 0.005 0.0001" rgba="0.8 0.85 0.8 1"/>
-{boxes}{worldbody}
+{boxes}{rough}{worldbody}
   </worldbody>
 {tendons}  <equality>
 {equality}{guide_eqs}

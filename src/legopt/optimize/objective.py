@@ -158,12 +158,12 @@ def losses_of(problem: Problem, barrier: Barrier, trajs, p):
     names = tuple(mt.METRICS)
     ctx = context(problem, p)
     per_task = jax.vmap(lambda tr: jnp.stack([mt.METRICS[n].value(tr, ctx) for n in names]))(trajs)
-    stairs, calm = problem.refs.stairs, None
+    ground, calm = problem.refs, None
     if problem.disturbances is not None:
         T, S = len(problem.tasks), problem.n_scenarios
         per_task = sc.aggregate(per_task.reshape(T, S, -1), problem.scenario_weights, _senses(),
                                 problem.robust.mode, problem.robust.temperature)
-        stairs = jnp.repeat(stairs, S, axis=0)
+        ground = jax.tree_util.tree_map(lambda a: jnp.repeat(a, S, axis=0), ground)
         # a stance foot off the ground is the controller's failure in the world it plans for; where a
         # scenario pushes it, loads it or delays it, feet land late or early: checked in the calm ones only
         calm = jnp.tile(sc.calm(problem.disturbances), T)
@@ -179,7 +179,7 @@ def losses_of(problem: Problem, barrier: Barrier, trajs, p):
            # and one the controller did not carry out: chains that opened, a stance foot off the ground
            "loop_residual_max": jnp.max(trajs.loop_residual),
            "joint_range_violation_max": jnp.max(trajs.range_violation),
-           "stance_height_error_max": stance_height_error(trajs, stairs, calm)}
+           "stance_height_error_max": stance_height_error(trajs, ground, calm)}
     slip = jnp.zeros(())
     if problem.disturbances is not None:  # and where a scenario's stance feet would slip or pull on the ground
         T, S = len(problem.tasks), problem.n_scenarios
@@ -223,12 +223,13 @@ def batch_losses(problem: Problem, barrier: Barrier, P, guesses):
     return jax.vmap(lambda tr, p: losses_of(problem, barrier, tr, p))(per_design, P)
 
 
-def stance_height_error(trajs, stairs, rows=None):
+def stance_height_error(trajs, refs, rows=None):
     """Worst height of a stance foot off the ground under it (all tasks and steps; `rows` (T,) bool: of
-    those rollouts only), m: its height at the start (the flat ground it stood on) and the tread of the
-    task's stairs under it (stairs (T, 4))."""
-    f, s = trajs.feet_pos, stairs[:, None, None, :]  # (T, N, n_feet, 3); each task's row over its steps and feet
-    step = pl.ground_height(f[..., 0], s) - pl.ground_height(f[..., :1, :, 0], s)
+    those rollouts only), m: its height at the start (the flat ground it stood on) and the rise of the
+    task's ground under it (refs: the tasks' Reference rows, (T, …): stairs and rough ground)."""
+    f = trajs.feet_pos  # (T, N, n_feet, 3); each task's rows over its steps and feet
+    s = (refs.stairs[:, None, None, :], refs.rough[:, None, None], refs.rough_span[:, None, None, :])
+    step = pl.terrain_height(f[..., :2], *s) - pl.terrain_height(f[..., :1, :, :2], *s)
     on = trajs.contact > 0.5
     if rows is not None:
         on = on & rows[:, None, None]

@@ -215,18 +215,21 @@ def _weights(ts, weights) -> tuple[float, ...]:
     return w
 
 
-def _check_stairs_ahead(robot: Robot, ts) -> None:
-    """Stairs must begin ahead of the front feet (in the stance pose they stand under the hips): the
-    planner takes the ground under every foot at the start for the flat before the first riser."""
-    stairs = [t for t in ts if t.stairs_rise]
-    if not stairs:
+def _check_terrain_ahead(robot: Robot, ts) -> None:
+    """Stairs and rough ground must begin ahead of the front feet (in the stance pose they stand under the
+    hips): the planner takes the ground under every foot at the start for the flat before them."""
+    if not any(t.stairs_rise or t.rough_height for t in ts):
         return
     front = float(tk.hips_x(robot).max())
-    for t in stairs:
-        if t.stairs_at <= front + 0.25 * t.stairs_run:
+    for t in ts:
+        if t.stairs_rise and t.stairs_at <= front + 0.25 * t.stairs_run:
             raise ConfigError(f"task {t.name}: stairs_at = {t.stairs_at:g} m puts the first riser under or behind "
                               f"{robot.name}'s front feet (x = {front:.3f} m at the start): give it more than "
                               f"{front + 0.25 * t.stairs_run:.3f} m")
+        if t.rough_height and t.rough_at <= front:
+            raise ConfigError(f"task {t.name}: rough_at = {t.rough_at:g} m puts rough ground under or behind "
+                              f"{robot.name}'s front feet (x = {front:.3f} m at the start): give it more than "
+                              f"{front:.3f} m")
 
 
 def problem(robot: Robot, tasks=None, steps: int | None = None, weights=None, gait: GaitConfig | None = None,
@@ -244,7 +247,7 @@ def problem(robot: Robot, tasks=None, steps: int | None = None, weights=None, ga
         raise ConfigError(f"steps must be a whole number ≥ 1, got {steps!r}")
     steps = int(steps)
     check_horizon(robot.topology, steps, len(ts))
-    _check_stairs_ahead(robot, ts)
+    _check_terrain_ahead(robot, ts)
     gait = tk.gait_for(robot) if gait is None else gait
     nominal = tk.task("nominal-trot", robot).speed
     # the MPC's settings where a task asks for it (other ones: dataclasses.replace); none: compiled without it

@@ -2,8 +2,8 @@
 
 A task is a gait (sim/gaits.py), a base height, a forward speed (and optionally a lateral speed
 and a yaw rate), a duration and a weight in the objective, plus optional gait numbers of its own
-(stride period, duty factor, swing height) and the ground it runs on (flat, or a slope along and
-across its heading: sim/terrain.py). Every task runs on steps of h = 8.3 ms (paper §V-A),
+(stride period, duty factor, swing height) and the ground it runs on (flat, a slope along and
+across its heading, stairs or rough ground: sim/terrain.py). Every task runs on steps of h = 8.3 ms (paper §V-A),
 N = 508 of them (4.2164 s) unless it says otherwise; `reference` turns tasks into what the
 planner tracks. Table I lives here; other task sets are TOML files (`load`, tasks/gaits.toml).
 
@@ -62,6 +62,10 @@ class Task:
     stairs_run: float = 0.3  # m: each tread's depth
     stairs_count: int = 1  # steps (1: a single step up or down)
     stairs_at: float = 0.5  # m: the first riser, ahead of the base's start along the heading
+    rough_height: float = 0.0  # m: RMS height of rough ground (0: none; sim/terrain.py)
+    rough_wavelength: float = 0.8  # m: its shortest wave (its waves lie in [λ, 2λ])
+    rough_seed: int = 0  # which field
+    rough_at: float = 0.5  # m: where it begins to fade in (over one wavelength), ahead of the start
     planner: str = "heuristic"  # "mpc": the WBC tracks a centroidal MPC's forces (control/mpc.py)
     jump_height: float = 0.0  # m: a jump's apex of the base above its stance height (gait "jump")
 
@@ -86,6 +90,7 @@ class Task:
             gaits.check_duty(where, self.gait, self.duty_factor)
         if self.duration is not None and steps_of(self.duration) < 1:
             raise ConfigError(f"{where}: duration = {self.duration:g} s is shorter than one step ({H} s)")
+        terrain.check_rough(self, self.steps * H)
         if not self.stepping and (self.speed or self.lateral_speed or self.yaw_rate):
             raise ConfigError(f"{where}: a {self.gait} cannot move (speed, lateral_speed and yaw_rate must be 0)")
         _finite(where, "jump_height", self.jump_height)
@@ -125,6 +130,15 @@ REFERENCE_HEIGHT = 0.48  # m: the stance height Table I was made for
 
 def _scale(robot) -> float:
     return 1.0 if robot is None else robot.nominal_height / REFERENCE_HEIGHT
+
+
+def hips_spacing(robot=None) -> tuple[float, float]:
+    """Half the hips' spacing along and across the body at the robot's default design (Table I's dogs:
+    0.3 and 0.1 m)."""
+    if robot is None:
+        return 0.3, 0.1
+    r = np.asarray(joint_positions(robot.build(robot.defaults())))[list(robot.topology.hip_bodies)]
+    return float(np.ptp(r[:, 0])) / 2, float(np.ptp(r[:, 1])) / 2
 
 
 def hips_x(robot=None) -> np.ndarray:
@@ -222,13 +236,15 @@ def reference(items, robot=None, gait: GaitConfig | None = None) -> Reference:
     ts = (task(items, robot),) if single else tasks(items, robot)
     rows = []
     reach = float(np.ptp(hips_x(robot))) / 2 if any(t.stairs_rise for t in ts) else 0.0
+    hips = hips_spacing(robot) if any(t.rough_height for t in ts) else (0.0, 0.0)
     for t in ts:
         n = planner_numbers(t, robot, gait)
         stance = REFERENCE_HEIGHT if robot is None else robot.nominal_height
         jump = _jump(t, robot)
         rows.append(dict(height=stance if t.height is None else t.height, velocity=t.speed, stepping=float(t.stepping),
                          lateral=t.lateral_speed, yaw_rate=t.yaw_rate, bounce=float(gaits.gait(t.gait).flight),
-                         wbc_scale=(1.0,) * 4, mpc=float(t.planner == "mpc"), jump=jump, gravity=tuple(terrain.gravity(t.slope, t.cross_slope)), stairs=terrain.stairs(t, reach), **n))
+                         wbc_scale=(1.0,) * 4, mpc=float(t.planner == "mpc"), jump=jump, gravity=tuple(terrain.gravity(t.slope, t.cross_slope)), stairs=terrain.stairs(t, reach),
+                         **dict(zip(("rough", "rough_span"), terrain.rough(t, hips))), **n))
     arr = lambda k: jnp.asarray(rows[0][k] if single else [r[k] for r in rows], dtype=float)  # noqa: E731
     return Reference(**{k: arr(k) for k in Reference._fields})
 

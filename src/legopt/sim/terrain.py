@@ -25,6 +25,18 @@ shorter than the body make that pitch swing with every riser a hip crosses (on 0
 tread a swing aims at is chosen at its lift-off and held, so over stairs the objective is piecewise
 smooth in the design: exact gradients between the designs at which a predicted foothold crosses an
 edge, a jump at them.
+
+Rough ground (`rough_height`, the RMS height, m; `rough_wavelength`, `rough_seed`, `rough_at`) is a
+seeded smooth random field: ROUGH_MODES sinusoids of equal amplitude (their RMS the given height),
+wavelengths drawn in [λ, 2λ], directions and phases uniform, faded in over one λ by a quintic from
+`rough_at` ahead of the start (the feet start on the flat). Smooth in x and y, so the objective
+stays smooth in the design over it (exact gradients, no edges). The planner puts each foothold on it,
+lifts a swing `swing_height` above the higher of its ends and of the ground halfway, and raises the
+base by the mean ground under the corners of its hips' rectangle, level (`control/planner.py`:
+`rough_height`, `rough_pose`); MuJoCo gets the same field as an hfield sampled every HFIELD_STEP
+(`hfield`; its triangles within 0.1 mm of the field at the roughness of tasks/rough.toml). The
+friction pyramid stays on the plane's normal: the local normal tilts by the field's slope (stated
+by `max_slope`, refused beyond MAX_SLOPE_DEG), which MuJoCo's contacts feel and ours do not.
 """
 
 from __future__ import annotations
@@ -58,14 +70,19 @@ def check(where: str, slope: float, cross_slope: float) -> None:
 MAX_RISE = 0.5  # m
 
 
+def _numbers(t, keys) -> None:
+    """Refuse a task whose `keys` are not finite numbers."""
+    for key in keys:
+        v = getattr(t, key)
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+            raise ConfigError(f"task {t.name}: {key} = {v!r} is not a finite number")
+
+
 def check_stairs(t) -> None:
     """Refuse stairs that are not numbers, have no depth or count, or share the task with another
     terrain or a path that leaves the heading (they run along it)."""
     where = f"task {t.name}"
-    for key in ("stairs_rise", "stairs_run", "stairs_at"):
-        v = getattr(t, key)
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
-            raise ConfigError(f"{where}: {key} = {v!r} is not a finite number")
+    _numbers(t, ("stairs_rise", "stairs_run", "stairs_at"))
     if not t.stairs_rise:
         return
     c = t.stairs_count
@@ -109,10 +126,101 @@ def boxes(t, width: float = 4.0, landing: float = 5.0) -> list[tuple[tuple, tupl
             for top, (a, b) in zip(tops, spans)]
 
 
-def plane_height(t) -> float:
-    """The height of MuJoCo's plane: 0, or the bottom of stairs going down."""
+def plane_height(t, duration: float = 0.0) -> float:
+    """The height of MuJoCo's plane: 0, the bottom of stairs going down, or just under rough ground's
+    lowest point (its hfield covers the ground the task walks on)."""
+    if t.rough_height:
+        return float(hfield(t, duration)["pos"][2]) - 1e-3
     rise, _, count, _, _ = stairs(t)
     return min(0.0, rise * count)
+
+
+# ------------------------------------------------------------------------- rough ground
+
+ROUGH_MODES = 8   # sinusoids in a rough field (a fixed count: every task's row has one shape)
+MAX_ROUGH = 0.1   # m, RMS height
+HFIELD_STEP = 0.02  # m, MuJoCo's hfield grid
+
+
+def check_rough(t, duration: float) -> None:
+    """Refuse rough ground that is not numbers, too high, too short-waved, too steep (MAX_SLOPE_DEG
+    anywhere), starting under the start, or sharing the task with a slope or stairs."""
+    where = f"task {t.name}"
+    _numbers(t, ("rough_height", "rough_wavelength", "rough_at"))
+    if not t.rough_height:
+        return
+    if isinstance(t.rough_seed, bool) or not isinstance(t.rough_seed, int) or t.rough_seed < 0:
+        raise ConfigError(f"{where}: rough_seed = {t.rough_seed!r} must be a whole number ≥ 0")
+    if not 0 < t.rough_height <= MAX_ROUGH:
+        raise ConfigError(f"{where}: rough_height = {t.rough_height:g} m (RMS) must lie in (0, {MAX_ROUGH:g}] m")
+    if t.rough_wavelength < 0.2:
+        raise ConfigError(f"{where}: rough_wavelength = {t.rough_wavelength:g} m must be ≥ 0.2 m (a foot is not a probe)")
+    if t.rough_at <= 0:
+        raise ConfigError(f"{where}: rough_at = {t.rough_at:g} m must be > 0 (ahead of the start)")
+    if t.slope or t.cross_slope or t.stairs_rise:
+        raise ConfigError(f"{where}: rough ground lies on the flat: give it no slope, cross_slope or stairs_rise")
+    steepest = max_slope(t, duration)
+    if steepest > MAX_SLOPE_DEG:
+        raise ConfigError(f"{where}: rough_height {t.rough_height:g} m at rough_wavelength {t.rough_wavelength:g} m "
+                          f"(seed {t.rough_seed}) is {steepest:.1f}° steep somewhere, steeper than {MAX_SLOPE_DEG:g}°: "
+                          f"lower it or lengthen its waves")
+
+
+def rough(t, hips=(0.0, 0.0)) -> tuple[list, tuple]:
+    """The planner's rough rows of task t: its modes (ROUGH_MODES, 4) (amplitude, kx, ky, phase; zeros on
+    the flat) and span (at, fade, reach, half width), hips = the hips' half spacings along and across
+    the body (the base rises by the mean ground under that rectangle's corners: planner.rough_pose)."""
+    if not t.rough_height:
+        return [[0.0] * 4] * ROUGH_MODES, (0.0, 1.0, 0.0, 0.0)
+    rng = np.random.default_rng(t.rough_seed)
+    lam = t.rough_wavelength * 2.0 ** rng.uniform(0.0, 1.0, ROUGH_MODES)
+    theta, phi = rng.uniform(0.0, 2 * math.pi, ROUGH_MODES), rng.uniform(0.0, 2 * math.pi, ROUGH_MODES)
+    a = t.rough_height * math.sqrt(2.0 / ROUGH_MODES)  # Σ a²/2 = RMS²
+    k = 2 * math.pi / lam
+    modes = np.stack([np.full(ROUGH_MODES, a), k * np.cos(theta), k * np.sin(theta), phi], axis=1)
+    return modes.tolist(), (float(t.rough_at), float(t.rough_wavelength), float(hips[0]), float(hips[1]))
+
+
+def rough_grid(t, x, y) -> np.ndarray:
+    """The rough ground of task t on the grid x (nx,) × y (ny,): heights (ny, nx), NumPy (the planner's
+    `rough_height` in JAX is the same sum)."""
+    modes, (at, fade, _, _) = rough(t)
+    m = np.asarray(modes)
+    X, Y = np.meshgrid(x, y)
+    wave = np.sum(m[:, 0] * np.sin(X[..., None] * m[:, 1] + Y[..., None] * m[:, 2] + m[:, 3]), axis=-1)
+    s = np.clip((X - at) / fade, 0.0, 1.0)
+    return s ** 3 * (10 - 15 * s + 6 * s * s) * wave
+
+
+def _region(t, duration: float) -> tuple[float, float, float, float]:
+    """The ground task t can walk on in `duration` s, (x0, x1, y0, y1), m: a metre around its path's reach."""
+    d = (abs(t.speed) + abs(t.lateral_speed)) * duration
+    turns = bool(t.yaw_rate)
+    back = d if (t.speed < 0 or turns) else 0.0
+    side = d if (t.lateral_speed or turns) else 0.0
+    return -1.0 - back, 1.0 + d, -1.0 - side, 1.0 + side
+
+
+def max_slope(t, duration: float) -> float:
+    """The steepest angle of task t's rough ground over the ground it can walk on in `duration` s, degrees."""
+    x0, x1, y0, y1 = _region(t, duration)
+    x, y = np.arange(x0, x1 + HFIELD_STEP, HFIELD_STEP / 2), np.arange(y0, y1 + HFIELD_STEP, HFIELD_STEP / 2)
+    z = rough_grid(t, x, y)
+    gy, gx = np.gradient(z, y, x)
+    return float(np.degrees(np.arctan(np.hypot(gx, gy).max())))
+
+
+def hfield(t, duration: float) -> dict:
+    """MuJoCo's hfield of task t's rough ground over the ground it can walk on (`_region`): nrow × ncol
+    heights every HFIELD_STEP (column j at x0 + j step, row i at y1 − i step: MuJoCo's rows run from +y), the
+    geom's centre pos (its z the lowest height) and size (half extents, height range, base depth)."""
+    x0, x1, y0, y1 = _region(t, duration)
+    nx, ny = int(math.ceil((x1 - x0) / HFIELD_STEP)) + 1, int(math.ceil((y1 - y0) / HFIELD_STEP)) + 1
+    x, y = x0 + HFIELD_STEP * np.arange(nx), y0 + HFIELD_STEP * np.arange(ny)
+    z = rough_grid(t, x, y)
+    lo, hi = float(z.min()), float(z.max())
+    return {"nrow": ny, "ncol": nx, "elevation": z[::-1], "pos": ((x[0] + x[-1]) / 2, (y[0] + y[-1]) / 2, lo),
+            "size": ((x[-1] - x[0]) / 2, (y[-1] - y[0]) / 2, max(hi - lo, 1e-6), 0.05)}
 
 
 def rotation(slope: float = 0.0, cross_slope: float = 0.0) -> np.ndarray:

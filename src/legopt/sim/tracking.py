@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 
+import jax
 import jax.numpy as jnp
 import numpy as np
 
@@ -61,13 +62,14 @@ def heading_error_max_deg(rec, spec, gait: GaitConfig, k0: int = 0) -> float:
     return float(np.degrees(np.abs(np.angle(np.exp(1j * (yaw - psi)))))[k0:].max())
 
 
-def ground_clearance(feet, stairs):
+def ground_clearance(feet, ref):
     """Each foot's height above the ground under it, (…, N, n_feet): its height less its height at the
-    start (the flat ground it stood on) and the stairs' tread under it (control/planner.py)."""
-    feet = np.asarray(feet)
-    rise = np.asarray(pl.ground_height(feet[..., 0], jnp.asarray(stairs)) - pl.ground_height(feet[..., :1, :, 0],
-                                                                                              jnp.asarray(stairs)))
-    return feet[..., 2] - feet[..., :1, :, 2] - rise
+    start (the flat ground it stood on) and the ground's rise under it, stairs and rough ground (ref: one
+    task's Reference row; control/planner.terrain_height)."""
+    feet = jnp.asarray(feet)
+    ground = (ref.stairs, ref.rough, ref.rough_span)
+    rise = pl.terrain_height(feet[..., :2], *ground) - pl.terrain_height(feet[..., :1, :, :2], *ground)
+    return np.asarray(feet[..., 2] - feet[..., :1, :, 2] - rise)
 
 
 def pitch_reference_deg(base_ref, stairs):
@@ -127,8 +129,9 @@ def tracking(rec, problem, i: int, stride_period: float | None = None) -> dict:
     fric = np.maximum(np.abs(lam[..., :2]) - mu * lam[..., 2:3], 0.0).max(axis=-1)
     fric = np.where(c[..., 0], np.maximum(fric, -lam[..., 2]), 0.0)
     feet = np.asarray(rec.feet_pos)
-    stairs = np.asarray(problem.refs.stairs)[i]
-    above = ground_clearance(feet, stairs)  # height of each foot above the ground under it
+    ref = jax.tree_util.tree_map(lambda a: jnp.asarray(a)[i], problem.refs)
+    stairs = np.asarray(ref.stairs)
+    above = ground_clearance(feet, ref)  # height of each foot above the ground under it
     rp = roll_pitch_deg(q) - np.stack([0.0 * q[:, 0], pitch_reference_deg(rec.base_ref, stairs)], axis=-1)
     figures = {
         "finite": bool(np.isfinite(q).all() and np.isfinite(tau).all()),

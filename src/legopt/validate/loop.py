@@ -351,10 +351,10 @@ def _tracking(tr: Record, problem: Problem, tau_lim, foot_radius: float, stride_
         "grf_swing_max_N": float(np.linalg.norm(tr.grf, axis=-1)[~stance].max(initial=0.0)),
         "qp_failures": int(bad.sum()),
         "time_offset_max_s": float(np.abs(tr.time_engine - tr.t).max()),
-        # how deep the foot spheres sink into the soft ground (site = sphere centre) or the tread under them
-        "foot_penetration_max_m": float(np.maximum(foot_radius - tr.feet_pos[..., 2] + np.asarray(
-            pl.ground_height(jnp.asarray(tr.feet_pos[..., 0]), jnp.asarray(terrain.stairs(problem.tasks[0])))),
-            0.0).max()),
+        # how deep the foot spheres sink into the soft ground (site = sphere centre), the tread or the rough ground under them
+        "foot_penetration_max_m": float(np.maximum(foot_radius - tr.feet_pos[..., 2] + np.asarray(pl.terrain_height(
+            jnp.asarray(tr.feet_pos[..., :2]), *(jnp.asarray(a)[0] for a in (problem.refs.stairs, problem.refs.rough,
+                                                                              problem.refs.rough_span)))), 0.0).max()),
     })
     return out
 
