@@ -53,7 +53,7 @@ def _release_compiled_functions():
 LONGEST_FIRST = ("test_zoo", "test_imported", "test_gradients", "test_batch", "test_split", "test_control_params",
                  "test_report", "test_sweep", "test_validate", "test_terrain", "test_controller", "test_cli_contract",
                  "test_scenarios_sim", "test_mpc", "test_gaits", "test_run_file", "test_design_derivatives", "test_optimize",
-                 "test_stairs", "test_scenarios", "test_dynamics_mujoco")
+                 "test_stairs", "test_rough", "test_scenarios", "test_dynamics_mujoco")
 
 
 def pytest_collection_modifyitems(items):
