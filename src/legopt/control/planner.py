@@ -539,6 +539,8 @@ class PlannerState(NamedTuple):
     ground_z: jax.Array       # (4,) ground height under each foot: its initial z
     liftoff_phase: jax.Array  # (4,) swing phase at the first swing sample of the last swing
     tread: jax.Array          # (4,) the stairs' tread each foot's last swing aims at (`tread_of`; −1 before them)
+    feet_xy: jax.Array = None  # (4, 2) the feet's x, y measured at the previous call (None: as now)
+    feet_dxy: jax.Array = None  # (4, 2) their change over the call before (None: none)
 
 
 class Targets(NamedTuple):
@@ -558,7 +560,7 @@ def planner_init(feet_pos) -> PlannerState:
     feet_pos = jnp.asarray(feet_pos)
     n = feet_pos.shape[0]
     return PlannerState(feet_pos, feet_pos, jnp.ones(n, feet_pos.dtype), feet_pos[:, 2], jnp.zeros(n, feet_pos.dtype),
-                        -jnp.ones(n, feet_pos.dtype))
+                        -jnp.ones(n, feet_pos.dtype), feet_pos[:, :2], 0.0 * feet_pos[:, :2])
 
 
 def plan(c, state: PlannerState, t, base_vel, hip_pos_world, feet_pos):
@@ -610,12 +612,17 @@ def plan(c, state: PlannerState, t, base_vel, hip_pos_world, feet_pos):
                                 state.ground_z, spec)
     tread = jnp.where(lifted[:, 0], tread_of(foothold[:, 0], stairs), state.tread)
     foothold = jnp.stack([on_tread(foothold[:, 0], tread, stairs), foothold[:, 1], tread_z(tread)], axis=1)
-    # over rough ground the foothold's height is the ground's under it, but on a swing's last two steps
-    # the ground's under the foot: its x, y trail the foothold (which moves with the measured velocity;
-    # the swing is soft there, deadbeat only in z), and aimed at the foothold's height it landed up to
-    # 1.5 mm off the ground at 8.7°, aimed here 0.2 mm (Dog V2, tasks/rough.toml, measured)
+    # over rough ground the foothold's height is the field's under it, but on a swing's last two steps
+    # the field's where the foot will land, its x, y carried on to second order from their last two
+    # steps: they trail the foothold (which moves with the measured velocity; the swing is soft there,
+    # deadbeat only in z; deadbeat in x, y too it saturated the knees), and aimed at the foothold's height a
+    # foot landed up to 1.5 mm off the field at 8.7° (Dog V2, tasks/rough.toml, measured)
     landing = (1.0 - contact) * contact_schedule(t + 2.0 * h, spec, cfg)[0]
-    foothold = foothold.at[:, 2].add(rough(jnp.where(landing[:, None] > 0.5, feet_pos[:, :2], foothold[:, :2])))
+    d = feet_pos[:, :2] - (feet_pos[:, :2] if state.feet_xy is None else state.feet_xy)
+    dd = d - (d if state.feet_dxy is None else state.feet_dxy)
+    k = (2.0 - contact_schedule(t + h, spec, cfg)[0])[:, None]  # steps to touchdown, on those two
+    lands = feet_pos[:, :2] + k * d + 0.5 * k * (k + 1.0) * dd
+    foothold = foothold.at[:, 2].add(rough(jnp.where(landing[:, None] > 0.5, lands, foothold[:, :2])))
 
     def phase_at(dt, in_stance):   # swing phase at t + dt, `in_stance` where the foot is down then
         c, s = contact_schedule(t + dt, spec, cfg)
@@ -642,4 +649,4 @@ def plan(c, state: PlannerState, t, base_vel, hip_pos_world, feet_pos):
         landing=landing,
         foothold=foothold,
     )
-    return PlannerState(liftoff_pos, stance_pos, contact, state.ground_z, liftoff_phase, tread), targets
+    return PlannerState(liftoff_pos, stance_pos, contact, state.ground_z, liftoff_phase, tread, feet_pos[:, :2], d), targets
