@@ -83,17 +83,38 @@ def test_straight_reference_is_unchanged():
     assert float(b.pos[0]) == 0.4 * (T * 0.5 + (tv - T)) and float(b.pos[1]) == 0.0 and float(b.rpy[2]) == 0.0
 
 
-def test_bounce_profile_is_ballistic():
-    """A gait with flight: the height offset is C¹, falls freely in flight, has zero stride mean."""
-    ref = tk.reference(tk.Task("k", None, 0.0, "pronk", 1.0))
+@pytest.mark.parametrize("gait, kw, flights", [("pronk", {}, 1), ("flying-trot", {}, 2),
+                                               ("bound", {"duty_factor": 0.4}, 2)])
+def test_bounce_profile_is_ballistic(gait, kw, flights):
+    """A gait with flights (a pronk's one a stride; a flying trot's, or any two-beat gait's below duty ½,
+    two): the height offset is C¹, falls freely exactly while no foot is down, has zero stride mean, and
+    leaves the ground at the speed its flight needs; its velocity and acceleration are its derivatives."""
+    ref = tk.reference(tk.Task("k", None, 0.0 if gait == "pronk" else 0.8, gait, 1.0, **kw))
+    assert float(ref.bounce) == flights
     T, d = float(ref.stride_period), float(ref.duty_factor)
     t0 = CFG.settle_time + 3 * T  # after the fade-in: full amplitude
-    ts = t0 + np.linspace(0.0, T, 2001)[:-1]
+    ts = t0 + (np.arange(2000) + 0.5) / 2000 * T  # (between the phases' boundaries, which rounding may move)
     z, vz, az = (np.asarray(a) for a in jax.vmap(lambda t: pl.bounce_profile(t, ref, CFG))(jnp.asarray(ts)))
-    flight = (ts - t0) / T >= d
+    c = np.asarray(jax.vmap(lambda t: pl.contact_schedule(t, ref, CFG)[0])(jnp.asarray(ts)))
+    flight = c.sum(axis=1) == 0
+    np.testing.assert_allclose(flight.mean(), 1 - flights * d, atol=1e-3)
     np.testing.assert_allclose(az[flight], -9.81)
+    assert np.all(az[~flight] > 0)
     assert abs(z.mean()) < 1e-6 and np.abs(np.diff(z)).max() < 1e-3 and np.abs(np.diff(vz)).max() < 0.01
-    np.testing.assert_allclose(vz[np.argmax(flight)], 0.5 * 9.81 * (1 - d) * T, rtol=1e-2)  # take-off speed
+    np.testing.assert_allclose(vz[np.argmax(flight)], 0.5 * 9.81 * (T / flights - d * T), rtol=1e-2)  # take-off speed
+    f = jax.jit(lambda t: pl.bounce_profile(t, ref, CFG))
+    for t in ts[5::400]:
+        np.testing.assert_allclose(_derivatives(lambda s: f(s)[0], t), f(t)[1], atol=1e-7)
+
+
+def test_only_gaits_whose_groups_leave_a_gap_fly():
+    """`flights`: a trot, pace or bound flies twice a stride below duty ½ and not at it; a walk never (its
+    three feet down); a stand and a jump's stride never."""
+    from legopt.sim import gaits
+
+    assert [gaits.flights(g, d) for g, d in (("trot", 0.6), ("trot", 0.5), ("trot", 0.45), ("pace", 0.3),
+                                              ("walk", 0.75), ("pronk", 0.8), ("stand", 0.5), ("jump", 0.5))] \
+        == [0, 0, 2, 2, 0, 1, 0, 0]
 
 
 def test_gaits_file_loads():

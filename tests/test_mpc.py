@@ -144,7 +144,7 @@ def test_gradient_through_the_mpc_matches_central_differences():
 
 def test_bound_and_pronk_in_both_engines(capsys):
     """`legopt evaluate` and `legopt validate` on tasks/dynamic.toml as the README shows them: Dog V2
-    bounds, pronks and jumps under the MPC in our simulator and in MuJoCo without falling, the bound's
+    bounds, pronks, flying-trots and jumps under the MPC in our simulator (the bound, the jump in MuJoCo too) without falling, the bound's
     pitch and stride speed tracked (the heuristic planner pitched it 8.4° in ours, missed its speed by
     0.28 m/s), the jump's apex within 10 % of its target."""
     assert main(["evaluate", "--robot", "dog-v2", "--tasks", str(DYNAMIC), "--json"]) == 0
@@ -159,6 +159,11 @@ def test_bound_and_pronk_in_both_engines(capsys):
     jump = ev["jump"]["tracking"]
     assert abs(jump["jump_height_error"]) < 0.1 and jump["flight_time_s"] > 0.1  # apex within 10 % of 0.08 m
     assert ev["pronk-0.3"]["tracking"]["roll_pitch_max_deg"] < 5.0  # a flight's swing pitches it: docs/results.md
+    for name in ("flying-trot-0.8", "flying-trot-1.2"):  # two 25 ms flights a stride, their base ballistic
+        f = ev[name]["tracking"]
+        assert f["finite"] and f["qp_failure"] is None and f["roll_pitch_max_deg"] < 3.0, name
+        assert f["height_error_max_m"] < 0.025 and f["stride_speed_error_max_m_s"] < 0.03, name
+        assert f["flight_fraction"] == pytest.approx(f["flight_fraction_planned"], abs=0.01), name
     assert main(["validate", "--robot", "dog-v2", "--tasks", str(DYNAMIC), "--task", "bound-0.4", "--json"]) == 0
     v = json.loads(capsys.readouterr().out)["tasks"]["bound-0.4"]
     assert not v["fell"] and v["tracking"]["roll_pitch_max_deg"] < 5.0

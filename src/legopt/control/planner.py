@@ -96,7 +96,7 @@ class Reference(NamedTuple):
     phase_offsets: jax.Array  # (n_feet,) per foot (in pairs from the front, left first: FL, FR, HL, HR), in strides
     swing_height: jax.Array   # apex of a swing above its lift-off/touchdown line, m
     raibert_gain: jax.Array   # s (GaitConfig)
-    bounce: jax.Array         # 1.0: the base follows a ballistic height profile (a gait with flight)
+    bounce: jax.Array         # flights a stride, the base ballistic in each (`bounce_profile`; 0: none, 1: a pronk's, 2: a flying trot's)
     wbc_scale: jax.Array      # (4,) factors on WBCConfig's w_base_lin, w_base_ang, w_swing, w_torque
     gravity: jax.Array        # (3,) g in the task's ground frame, m/s² ((0, 0, −9.81) on the flat: sim/terrain.py)
     stairs: jax.Array         # (5,) rise, run, count, at of the stairs ahead (`ground_height`; count 0: none)
@@ -288,27 +288,31 @@ def _turn(theta):
 
 
 def bounce_profile(t, spec: Reference, cfg: GaitConfig):
-    """Height offset of a gait with a flight phase, its rate and acceleration: zero mean over a stride.
+    """Height offset of a gait with flights, its rate and acceleration: zero mean over each flight's cycle.
 
-    All feet share the first foot's phase: stance over [0, duty), flight after it. In flight the base
-    falls freely (z̈ = −g), so it must leave the ground rising at v0 = g T_f / 2; in stance it
-    decelerates and turns round at the constant z̈ = g T_f / T_s (the impulse balances the weight's).
-    The offset is faded in with the velocity ramp, so it starts from rest after the settle.
+    n = spec.bounce flights a stride T split it into n cycles of P = T / n, each a group's stance over
+    [0, duty T) from the first foot's phase, then a flight of T_f = P − duty T (a pronk: n = 1, the
+    whole swing; a flying trot: n = 2). In flight the base falls freely (z̈ = −g), so it must leave
+    the ground rising at v0 = g T_f / 2; in stance it decelerates and turns round at the constant
+    z̈ = g T_f / T_s (the impulse balances the weight's). The offset is faded in with the velocity
+    ramp, so it starts from rest after the settle. Zero without flights.
     """
     g = -spec.gravity[2]  # along the ground's normal
-    T = spec.stride_period
-    Ts, Tf = stance_time(spec), swing_time(spec)
+    n = jnp.maximum(spec.bounce, 1.0)
+    P = spec.stride_period / n
+    Ts = stance_time(spec)
+    Tf = jnp.where(n > 1.5, P - Ts, swing_time(spec))
     v0, a_s = 0.5 * g * Tf, g * Tf / Ts
-    c = -v0 * (Tf ** 2 - Ts ** 2) / (6.0 * T)  # makes the stride mean zero
-    phase = jnp.mod((t - cfg.settle_time) / T + spec.phase_offsets[0], 1.0)
-    in_stance = phase < spec.duty_factor
-    tau, sig = phase * T, (phase - spec.duty_factor) * T
+    c = -v0 * (Tf ** 2 - Ts ** 2) / (6.0 * P)  # makes the cycle's mean zero
+    phase = jnp.mod(((t - cfg.settle_time) / spec.stride_period + spec.phase_offsets[0]) * n, 1.0)
+    in_stance = phase < spec.duty_factor * n
+    tau, sig = phase * P, (phase - spec.duty_factor * n) * P
     z = jnp.where(in_stance, c - v0 * tau + 0.5 * a_s * tau ** 2, c + v0 * sig - 0.5 * g * sig ** 2)
     vz = jnp.where(in_stance, -v0 + a_s * tau, v0 - g * sig)
     az = jnp.where(in_stance, a_s, -g)
     S, dS, ddS, _ = _smootherstep((t - cfg.settle_time) / cfg.ramp_time)
     R = cfg.ramp_time
-    k = spec.bounce
+    k = jnp.minimum(spec.bounce, 1.0)
     return k * S * z, k * (S * vz + dS / R * z), k * (S * az + 2.0 * dS / R * vz + ddS / R ** 2 * z)
 
 

@@ -17,6 +17,9 @@ says why they are what they are); the others follow the animal gaits they are na
 * bound — the front pair, then the hind pair, at a 0.3 s stride (docs/results.md: what fails);
 * pronk — all four together, with a flight phase: the base follows a ballistic height profile
           (planner.bounce_profile), so a duty factor well above ½ keeps the flight short;
+* flying-trot — the trot's diagonals at a duty factor below ½ (0.45, a 0.5 s stride), so each
+          diagonal's lift-off comes before the other's touchdown: two short flights a stride, the
+          base ballistic in each (`flights`; any trot, pace or bound with a duty factor below ½ flies so);
 * jump  — a vertical jump: all four feet down but in one flight after a crouch and a push-off
           (planner.jump_profile), the base's apex `jump_height` above its stance height;
 * stand — no foot lifts.
@@ -37,7 +40,7 @@ class Gait:
     duty_factor: float | None = None  # None: the trot's (GaitConfig.duty_factor)
     stride_period: float | None = None  # s at the dogs' scale; None: the trot's
     min_duty: float = 0.0  # a duty factor the gait needs at least (walk: three feet always down)
-    flight: bool = False  # all feet leave the ground together: the base bounces
+    groups: int = 2  # sets of feet that step in turn, a stride apart by 1/groups (a pronk's one)
     stepping: bool = True
     jump: bool = False  # one flight after a crouch (a task's jump_height), the feet down otherwise
 
@@ -53,11 +56,13 @@ GAITS = {
     "stand": Gait(lambda i, s, n: 0.0, stepping=False),
     "jump": Gait(lambda i, s, n: 0.0, stepping=False, jump=True),
     # HL, FL, HR, FR a quarter stride apart on four legs: each side's feet from the hind one forward
-    "walk": Gait(lambda i, s, n: s / 2 - (n - 1 - i) / (2 * n), duty_factor=0.8, stride_period=1.0, min_duty=0.75),
+    "walk": Gait(lambda i, s, n: s / 2 - (n - 1 - i) / (2 * n), duty_factor=0.8, stride_period=1.0, min_duty=0.75,
+                 groups=4),
     "trot": Gait(lambda i, s, n: (i + s) / 2),  # the diagonals; on six legs the tripods
+    "flying-trot": Gait(lambda i, s, n: (i + s) / 2, duty_factor=0.45, stride_period=0.5),
     "pace": Gait(lambda i, s, n: s / 2, stride_period=0.5),
     "bound": Gait(lambda i, s, n: i / 2, stride_period=0.3),
-    "pronk": Gait(lambda i, s, n: 0.0, duty_factor=0.8, stride_period=0.5, flight=True),
+    "pronk": Gait(lambda i, s, n: 0.0, duty_factor=0.8, stride_period=0.5, groups=1),
 }
 
 
@@ -66,6 +71,13 @@ def gait(name: str) -> Gait:
         return GAITS[name]
     except (KeyError, TypeError):
         raise ConfigError(f"unknown gait {name!r}; valid: {', '.join(GAITS)}") from None
+
+
+def flights(name: str, duty: float) -> int:
+    """Flights a stride (every foot off the ground): one after each group's stance where the groups'
+    stances do not overlap (groups × duty < 1): a pronk's one, a flying trot's two; 0 for the rest."""
+    g = gait(name)
+    return g.groups if g.stepping and g.groups * duty < 1.0 else 0
 
 
 def check_duty(where: str, gait_name: str, duty: float) -> None:

@@ -242,7 +242,7 @@ def reference(items, robot=None, gait: GaitConfig | None = None) -> Reference:
         stance = REFERENCE_HEIGHT if robot is None else robot.nominal_height
         jump = _jump(t, robot)
         rows.append(dict(height=stance if t.height is None else t.height, velocity=t.speed, stepping=float(t.stepping),
-                         lateral=t.lateral_speed, yaw_rate=t.yaw_rate, bounce=float(gaits.gait(t.gait).flight),
+                         lateral=t.lateral_speed, yaw_rate=t.yaw_rate, bounce=float(gaits.flights(t.gait, n["duty_factor"])),
                          wbc_scale=(1.0,) * 4, mpc=float(t.planner == "mpc"), jump=jump, gravity=tuple(terrain.gravity(t.slope, t.cross_slope)), stairs=terrain.stairs(t, reach),
                          **dict(zip(("rough", "rough_span"), terrain.rough(t, hips))), **n))
     arr = lambda k: jnp.asarray(rows[0][k] if single else [r[k] for r in rows], dtype=float)  # noqa: E731

@@ -158,6 +158,14 @@ def tracking(rec, problem, i: int, stride_period: float | None = None) -> dict:
         figures["jump_height_target_m"] = float(spec.jump_height)
         figures["jump_height_error"] = figures["jump_height_m"] / spec.jump_height - 1.0
         figures["flight_time_s"] = float(h * (above.min(axis=-1) > FLIGHT_CLEARANCE_M).sum())
+    flights = float(np.asarray(problem.refs.bounce)[i])
+    if flights:  # a gait with flights: the share of the time no foot bore weight (the ground's normal forces
+        # under 1 % of their mean, the weight), against the plan's (a flying trot's feet rise < 1 mm in its flights)
+        fz = np.asarray(rec.grf)[k0:, :, 2].sum(axis=-1)
+        airborne = fz < 0.01 * fz.mean()
+        figures["flight_time_s"] = float(h * airborne.sum())
+        figures["flight_fraction"] = float(airborne.mean())
+        figures["flight_fraction_planned"] = float(1.0 - flights * np.asarray(problem.refs.duty_factor)[i])
     strides = stride_speeds(rec, gait, h, stride_period) if spec.stepping else []
     if strides:  # whole strides only: a short run may hold none
         # tolerance: 10 % of the target speed; stepping in place gets 10 % of the nominal trot's speed
