@@ -2,7 +2,7 @@
 and Solo-12, in our simulator and in MuJoCo, beside the heuristic planner on the same tasks: tracking
 (height, roll/pitch, stride speed), torques, falls. Speeds are Froude-scaled to each robot (v √k, k
 its stance height over the dogs' 0.48 m; its stride period scales as the gaits' do, sim/tasks.py), a
-jump's height by k.
+jump's height and distance by k.
 
     python scripts/dynamic_gaits.py [--tasks tasks/dynamic.toml] [--out docs/results/dynamic_gaits.json]
 """
@@ -22,7 +22,8 @@ from legopt.validate.loop import validate
 
 ROBOTS = ("dog-v2", "dog-v3", "robots/go2.toml", "robots/solo12.toml")
 KEEP = ("height_error_max_m", "roll_pitch_max_deg", "stride_speed_error_max_m_s", "stride_speed_tolerance_m_s",
-        "torque_max_Nm", "finite", "jump_height_m", "jump_height_target_m", "jump_height_error", "flight_time_s")
+        "torque_max_Nm", "finite", "jump_height_m", "jump_height_target_m", "jump_height_error", "flight_time_s",
+        "flight_fraction", "flight_fraction_planned", "jump_distance_m", "jump_distance_error")
 
 
 def main():
@@ -36,7 +37,8 @@ def main():
         froude = math.sqrt(r.nominal_height / tk.REFERENCE_HEIGHT)
         for planner in ("mpc", "heuristic"):
             ts = tuple(dataclasses.replace(t, speed=round(t.speed * froude, 3), planner=planner,
-                                           jump_height=round(t.jump_height * froude**2, 4))
+                                           jump_height=round(t.jump_height * froude**2, 4),
+                                           jump_distance=round(t.jump_distance * froude**2, 4))
                        for t in tk.load(args.tasks))
             prob = problem(r, ts)
             ev = evaluate(prob, r.defaults())

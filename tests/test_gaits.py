@@ -226,10 +226,49 @@ def test_jump_reference():
     np.testing.assert_allclose(float(pl.swing_time(ref)), 2 * np.sqrt(2 * H / 9.81), rtol=1e-12)
 
 
+def test_forward_jump_reference():
+    """A forward jump's base travels jump_distance along x, its horizontal rate and acceleration the time
+    derivatives of its position, constant through the flight (ballistic), still before the push-off and
+    after the landing; its height is the vertical jump's. Its feet, planned through the flight from where
+    they took off, land jump_distance ahead of it."""
+    t = tk.Task("j", None, 0.0, "jump", 1.0, jump_height=0.1, jump_distance=0.3)
+    ref, up = tk.reference(t), tk.reference(tk.Task("j", None, 0.0, "jump", 1.0, jump_height=0.1))
+    base0 = jnp.array([0.0, 0.0, 0.48])
+    ts = jnp.linspace(0.0, 3.0, 30001)
+    b, b_up = (jax.vmap(lambda s: pl.base_reference(s, r, CFG, base0))(ts) for r in (ref, up))
+    x, vx, ax = (np.asarray(a)[:, 0] for a in (b.pos, b.vel, b.acc))
+    dt = float(ts[1] - ts[0])
+    smooth = np.abs(np.diff(ax)) < 1e-3  # (ẍ steps at the push-off's and the landing's ends)
+    np.testing.assert_allclose(np.diff(x) / dt, 0.5 * (vx[1:] + vx[:-1]), atol=1e-5)
+    np.testing.assert_allclose((np.diff(vx) / dt)[smooth], 0.5 * (ax[1:] + ax[:-1])[smooth], atol=1e-6)
+    assert np.abs(np.diff(vx)).max() < 10 * dt  # ẋ continuous
+    flight = np.asarray(jax.vmap(lambda s: pl.contact_schedule(s, ref, CFG)[0])(ts)).sum(1) == 0
+    np.testing.assert_allclose(ax[flight], 0.0, atol=1e-12)
+    np.testing.assert_allclose(np.ptp(vx[flight]), 0.0, atol=1e-12)
+    np.testing.assert_allclose(x[-1], 0.3, atol=1e-12)
+    assert x[ts < 0.75].max() == 0.0
+    np.testing.assert_allclose(np.asarray(b.pos)[:, 2], np.asarray(b_up.pos)[:, 2], atol=1e-15)
+    # the planner's feet through the whole jump, each put on its target's next sample
+    feet0 = jnp.array([[0.3, 0.1, 0.02], [0.3, -0.1, 0.02], [-0.3, 0.1, 0.02], [-0.3, -0.1, 0.02]])
+    c = type("C", (), {"ref": ref, "gait": CFG, "base0": base0, "h": 0.0083})()  # (control.step.Controller's fields)
+    @jax.jit
+    def step(state, feet, t):
+        bt = pl.base_reference(t, ref, CFG, base0)
+        state, tg = pl.plan(c, state, t, bt.vel, feet0.at[:, 2].set(0.48) + bt.pos - base0, feet)
+        return state, tg.feet_pos + 0.0083 * tg.feet_vel + 0.0083**2 * tg.feet_acc  # its next sample: a foot that tracks
+
+    state, feet = pl.planner_init(feet0), feet0
+    for k in range(int(3.0 / 0.0083)):
+        state, feet = step(state, feet, k * 0.0083)
+    np.testing.assert_allclose(np.asarray(feet[:, 0] - feet0[:, 0]), 0.3, atol=1e-9)
+
+
 @pytest.mark.parametrize("kw, culprit", [
     (dict(gait="jump"), "a jump needs jump_height > 0"),
     (dict(gait="trot", jump_height=0.1), "is for gait"),
     (dict(gait="jump", jump_height=0.1, speed=0.3), "a jump cannot move"),
+    (dict(gait="trot", jump_distance=0.3), "jump_distance = 0.3 m is for a jump"),
+    (dict(gait="jump", jump_height=0.1, jump_distance=-0.2), "forward, at most 2 m"),
 ])
 def test_bad_jumps(kw, culprit):
     with pytest.raises(ConfigError, match=culprit):

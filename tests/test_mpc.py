@@ -144,7 +144,7 @@ def test_gradient_through_the_mpc_matches_central_differences():
 
 def test_bound_and_pronk_in_both_engines(capsys):
     """`legopt evaluate` and `legopt validate` on tasks/dynamic.toml as the README shows them: Dog V2
-    bounds, pronks, flying-trots and jumps under the MPC in our simulator (the bound, the jump in MuJoCo too) without falling, the bound's
+    bounds, pronks, flying trots and jumps (up, and 0.2 m forward) under the MPC in our simulator (the bound, the jump in MuJoCo too) without falling, the bound's
     pitch and stride speed tracked (the heuristic planner pitched it 8.4° in ours, missed its speed by
     0.28 m/s), the jump's apex within 10 % of its target."""
     assert main(["evaluate", "--robot", "dog-v2", "--tasks", str(DYNAMIC), "--json"]) == 0
@@ -158,6 +158,9 @@ def test_bound_and_pronk_in_both_engines(capsys):
     assert ev["bound-0.4"]["tracking"]["stride_speed_error_max_m_s"] < 0.055  # (0.050 measured: docs/results.md)
     jump = ev["jump"]["tracking"]
     assert abs(jump["jump_height_error"]) < 0.1 and jump["flight_time_s"] > 0.1  # apex within 10 % of 0.08 m
+    jump = ev["jump-forward"]["tracking"]  # 0.2 m forward, 0.08 m up
+    assert abs(jump["jump_height_error"]) < 0.1 and abs(jump["jump_distance_error"]) < 0.05
+    assert jump["roll_pitch_max_deg"] < 3.0 and jump["stance_drift_max_m"] < 5e-3
     assert ev["pronk-0.3"]["tracking"]["roll_pitch_max_deg"] < 5.0  # a flight's swing pitches it: docs/results.md
     for name in ("flying-trot-0.8", "flying-trot-1.2"):  # two 25 ms flights a stride, their base ballistic
         f = ev[name]["tracking"]

@@ -102,9 +102,9 @@ class Reference(NamedTuple):
     stairs: jax.Array         # (5,) rise, run, count, at of the stairs ahead (`ground_height`; count 0: none)
                               # and reach, the hips' half spacing along the body (`stairs_pose`)
     mpc: jax.Array = 0.0      # 1.0: the WBC tracks the centroidal MPC's forces (control/mpc.py; a Problem with `mpc`)
-    jump: jax.Array = (0.0, 0.0, 0.0, 0.0)  # (4,) a vertical jump (`jump_profile`): its flight's rise H (0: none),
+    jump: jax.Array = (0.0, 0.0, 0.0, 0.0, 0.0)  # (5,) a jump (`jump_profile`): its flight's rise H (0: none),
                               # the crouch's depth and the take-off's extension below and above the stance height,
-                              # m, and the crouch's duration, s
+                              # m, the crouch's duration, s, and the distance it travels forward, m (`jump_travel`)
     rough: jax.Array = ((0.0,) * 4,) * 8  # (K, 4) rough ground's sinusoids (amplitude, kx, ky, phase; `rough_height`)
     rough_span: jax.Array = (0.0, 1.0, 0.0, 0.0)  # (4,) where it fades in and over what length, and the
                               # hips' half spacings along and across the body (`rough_pose`)
@@ -167,6 +167,25 @@ def jump_profile(t, spec: Reference, cfg: GaitConfig):
         (e - v0 * tl + 0.5 * a * tl**2, -v0 + a * tl, a + 0.0 * tl),
         (-d + d * R, d * dR / Tc, d * ddR / Tc**2),
     ]
+    k = (t >= t2).astype(int) + (t >= t3) + (t >= t4) + (t >= t5)
+    out = [jnp.choose(k, [sg[i] for sg in segments], mode="clip") for i in range(3)]
+    return tuple(jnp.where(jump[0] > 0, x, 0.0) for x in out)
+
+
+def jump_travel(t, spec: Reference, cfg: GaitConfig):
+    """Forward offset of a jump that travels D = jump[4] along x, its rate and acceleration: a constant
+    acceleration over the push-off to the take-off speed v = D / (T_p + T_f), the flight at v, a landing
+    that brakes at the same rate (the horizontal twin of `jump_profile`'s push-off and landing). Zero
+    for a vertical jump, and without one."""
+    jump = jnp.asarray(spec.jump)
+    Tp, Tf, _, _ = _jump_times(spec)
+    v = jump[4] / (Tp + Tf)
+    a = v / Tp
+    _, t2, t3, t4, t5, _ = jump_phases(t, spec, cfg)
+    tp, tf, tl = t - t2, t - t3, t - t4
+    zero = 0.0 * t
+    segments = [(zero, zero, zero), (0.5 * a * tp**2, a * tp, a + zero), (0.5 * v * Tp + v * tf, v + zero, zero),
+                (0.5 * v * Tp + v * Tf + v * tl - 0.5 * a * tl**2, v - a * tl, -a + zero), (jump[4] + zero, zero, zero)]
     k = (t >= t2).astype(int) + (t >= t3) + (t >= t4) + (t >= t5)
     out = [jnp.choose(k, [sg[i] for sg in segments], mode="clip") for i in range(3)]
     return tuple(jnp.where(jump[0] > 0, x, 0.0) for x in out)
@@ -340,6 +359,7 @@ def base_reference(t, spec: Reference, cfg: GaitConfig, base0) -> BaseTarget:
     z, vz, az = base0[2] + dz * Sz + bz, dz * dSz / T + bvz, dz * ddSz / T ** 2 + baz
     jz, jvz, jaz = jump_profile(t, spec, cfg)
     z, vz, az = z + jz, vz + jvz, az + jaz
+    jx, jvx, jax = jump_travel(t, spec, cfg)  # a jump cannot turn: along x
 
     tv = t - cfg.settle_time
     Sv, dSv, _, Iv = _smootherstep(tv / T)
@@ -347,12 +367,13 @@ def base_reference(t, spec: Reference, cfg: GaitConfig, base0) -> BaseTarget:
     V, Vy, W = spec.velocity, spec.lateral, spec.yaw_rate
     psi = W * tau
     s, c = _turn(psi)
-    x = base0[0] + tau * (V * s - Vy * c)
+    x = base0[0] + tau * (V * s - Vy * c) + jx
     y = base0[1] + tau * (V * c + Vy * s)
     cos, sin = jnp.cos(psi), jnp.sin(psi)
     hx, hy = V * cos - Vy * sin, V * sin + Vy * cos  # the commanded velocity, in the world frame
     vx, vy = hx * Sv, hy * Sv
     ax, ay = hx * dSv / T - W * Sv * vy, hy * dSv / T + W * Sv * vx  # d/dt (R(ψ) v S), ψ' = W S
+    vx, ax = vx + jvx, ax + jax
 
     # over stairs the base rises and pitches with the treads under its hips (`stairs_pose`)
     (hs, dhs, ddhs), (th, dth, ddth) = stairs_pose(x, vx, ax, spec.stairs)
@@ -641,9 +662,19 @@ def plan(c, state: PlannerState, t, base_vel, hip_pos_world, feet_pos):
     rise = jnp.stack([jnp.maximum(jump_profile(t + dt, spec, cfg)[0] - jnp.asarray(spec.jump)[2], 0.0)
                       for dt in (-h, 0.0, h)])
     x = x.at[:, :, 2].set(jnp.where(jnp.asarray(spec.jump)[0] > 0, liftoff_pos[:, 2:3] + rise, x[:, :, 2]))
+    # a forward jump's feet travel with the base and reach ahead of it by v T_p over the flight, so they
+    # land D ahead of where they took off, under the hips as they stood (`jump_travel`)
+    jump = jnp.asarray(spec.jump)
+    Tp, Tf, _, _ = _jump_times(spec)
+    t3, t4 = jump_phases(t, spec, cfg)[2:4]
+    reach = jump[4] * Tp / (Tp + Tf)
+    ahead = jnp.stack([jump_travel(jnp.minimum(t + dt, t4), spec, cfg)[0] - jump_travel(t3, spec, cfg)[0]
+                       + reach * _smootherstep((t + dt - t3) / Tf)[0] for dt in (-h, 0.0, h)])  # (held from t4)
+    x = x.at[:, :, 0].set(jnp.where(jump[4] != 0, liftoff_pos[:, 0:1] + ahead, x[:, :, 0]))
     sw_pos, sw_vel, sw_acc = x[:, 1], (x[:, 1] - x[:, 0]) / h, (x[:, 2] - 2.0 * x[:, 1] + x[:, 0]) / h ** 2
 
     down = is_down[:, None]
+    foothold = jnp.where(jump[4] != 0, foothold.at[:, 0].set(liftoff_pos[:, 0] + jump[4]), foothold)  # (the MPC's)
     targets = Targets(
         base=base,
         feet_pos=jnp.where(down, stance_pos, sw_pos),

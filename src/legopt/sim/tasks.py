@@ -68,6 +68,7 @@ class Task:
     rough_at: float = 0.5  # m: where it begins to fade in (over one wavelength), ahead of the start
     planner: str = "heuristic"  # "mpc": the WBC tracks a centroidal MPC's forces (control/mpc.py)
     jump_height: float = 0.0  # m: a jump's apex of the base above its stance height (gait "jump")
+    jump_distance: float = 0.0  # m: how far a jump travels forward (0: a vertical jump)
 
     def __post_init__(self):
         where = f"task {self.name}"
@@ -94,6 +95,10 @@ class Task:
         if not self.stepping and (self.speed or self.lateral_speed or self.yaw_rate):
             raise ConfigError(f"{where}: a {self.gait} cannot move (speed, lateral_speed and yaw_rate must be 0)")
         _finite(where, "jump_height", self.jump_height)
+        _finite(where, "jump_distance", self.jump_distance)
+        if self.jump_distance and not (self.jump_height > 0 and 0 < self.jump_distance <= MAX_JUMP_DISTANCE):
+            raise ConfigError(f"{where}: jump_distance = {self.jump_distance:g} m is for a jump (gait \"jump\", "
+                              f"jump_height > 0), forward, at most {MAX_JUMP_DISTANCE:g} m")
         if gaits.gait(self.gait).jump != (self.jump_height > 0):
             raise ConfigError(f"{where}: " + ("a jump needs jump_height > 0 (m, the base's apex above its stance height)"
                                               if self.gait == "jump" else
@@ -116,6 +121,7 @@ PLANNERS = ("heuristic", "mpc")
 # take-off's extension, below and above the stance height, m, and the crouch's duration, s
 # (control/planner.jump_profile). Dog V2's legs reach 0.10 m beyond its stance height.
 JUMP_CROUCH, JUMP_EXTENSION, JUMP_CROUCH_TIME = 0.08, 0.04, 0.3
+MAX_JUMP_DISTANCE = 2.0  # m
 
 TABLE_I = (
     Task("stand", 0.48, 0.0, "stand", 0.17),
@@ -249,11 +255,11 @@ def reference(items, robot=None, gait: GaitConfig | None = None) -> Reference:
     return Reference(**{k: arr(k) for k in Reference._fields})
 
 
-def _jump(t: Task, robot=None) -> tuple[float, float, float, float]:
-    """The planner's jump row (flight rise H, crouch, extension, crouch time) of task t at the robot's
+def _jump(t: Task, robot=None) -> tuple[float, float, float, float, float]:
+    """The planner's jump row (flight rise H, crouch, extension, crouch time, distance) of task t at the robot's
     scale, checked: the apex must lie above the take-off and the jump end within the task's duration."""
     if not t.jump_height:
-        return (0.0, 0.0, 0.0, 0.0)
+        return (0.0, 0.0, 0.0, 0.0, 0.0)
     k = _scale(robot)
     d, e, tc = JUMP_CROUCH * k, JUMP_EXTENSION * k, JUMP_CROUCH_TIME * math.sqrt(k)
     rise = t.jump_height - e
@@ -265,7 +271,7 @@ def _jump(t: Task, robot=None) -> tuple[float, float, float, float]:
     end = GaitConfig().settle_time + 2 * (tc + tp) + 2 * v0 / 9.81
     if end > t.steps * H:
         raise ConfigError(f"task {t.name}: its jump ends at {end:.2f} s, after the task's {t.steps * H:.2f} s")
-    return (rise, d, e, tc)
+    return (rise, d, e, tc, float(t.jump_distance))
 
 
 def weights(items) -> tuple[float, ...]:

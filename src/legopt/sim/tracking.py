@@ -158,6 +158,9 @@ def tracking(rec, problem, i: int, stride_period: float | None = None) -> dict:
         figures["jump_height_target_m"] = float(spec.jump_height)
         figures["jump_height_error"] = figures["jump_height_m"] / spec.jump_height - 1.0
         figures["flight_time_s"] = float(h * (above.min(axis=-1) > FLIGHT_CLEARANCE_M).sum())
+        if spec.jump_distance:  # how far the base went, start to end (the jump is all it does)
+            figures["jump_distance_m"] = float(q[-1, 0] - q[0, 0])
+            figures["jump_distance_error"] = figures["jump_distance_m"] / spec.jump_distance - 1.0
     flights = float(np.asarray(problem.refs.bounce)[i])
     if flights:  # a gait with flights: the share of the time no foot bore weight (the ground's normal forces
         # under 1 % of their mean, the weight), against the plan's (a flying trot's feet rise < 1 mm in its flights)
