@@ -113,13 +113,13 @@ def test_bad_rough_ground_is_refused(tmp_path, capsys):
 def test_rough_ground_through_the_command_line_in_both_engines(tmp_path, capsys):
     """`evaluate` and `validate --task all --save` on tasks/rough.toml (a trot and a walk over 1.5 cm RMS,
     8.7° and 9.5° at their steepest): in both engines Dog V2 runs the whole horizon tracked, every stance
-    foot on the ground under it (ours: 0.3 mm, a held foot lands where the planner's ground is; MuJoCo:
+    foot on the ground under it (ours: 0.15 mm, a held foot lands where the planner's ground is; MuJoCo:
     on the hfield, in its soft contact, 5 mm), the base on the field's mean under its hips, and stance
     feet over more than 1.5 cm of its heights."""
     assert main(["evaluate", "--robot", "dog-v2", "--tasks", str(ROUGH), "--json"]) == 0
     for name, r in json.loads(capsys.readouterr().out)["tasks"].items():
         f = r["tracking"]
-        assert r["status"] == "tracked" and f["stance_height_error_max_m"] < 3e-4, (name, f)
+        assert r["status"] == "tracked" and f["stance_height_error_max_m"] < 1.5e-4, (name, f)
         assert f["height_error_max_m"] < 2e-3 and f["roll_pitch_max_deg"] < 0.5, (name, f)
     assert main(["validate", "--robot", "dog-v2", "--tasks", str(ROUGH), "--task", "all", "--json",
                  "--save", str(tmp_path / "mj.npz")]) == 0
@@ -150,7 +150,7 @@ def test_zoo_on_rough_ground_in_both_engines(robot, tmp_path, capsys):
                          f'rough_seed = {t.rough_seed}\n' for t in tk.load(ROUGH)))
     assert main(["evaluate", "--robot", path, "--tasks", str(f), "--json"]) == 0
     for r in json.loads(capsys.readouterr().out)["tasks"].values():
-        assert r["status"] == "tracked" and r["tracking"]["stance_height_error_max_m"] < 3e-4
+        assert r["status"] == "tracked" and r["tracking"]["stance_height_error_max_m"] < 1.5e-4
     assert main(["validate", "--robot", path, "--tasks", str(f), "--task", "all", "--json"]) == 0
     for r in json.loads(capsys.readouterr().out)["tasks"].values():
         assert not r["fell"] and r["tracking"]["height_error_max_m"] < 3e-3
