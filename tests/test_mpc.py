@@ -179,6 +179,9 @@ def test_bound_and_pronk_in_both_engines(capsys):
     ('gait = "bound"\nspeed = 0.4\nplanner = "mcp"', "unknown planner 'mcp'"),
     ('gait = "jump"', "a jump needs jump_height > 0"),
     ('gait = "jump"\njump_height = 0.03', "not above the take-off"),
+    ('gait = "trot"\njump_distance = 0.3', "jump_distance = 0.3 m is for a jump"),
+    ('gait = "jump"\njump_height = 0.1\njump_distance = -0.2', "forward, at most 2 m"),
+    ('gait = "jump"\njump_height = 0.1\njump_distance = 2.5', "forward, at most 2 m"),
 ])
 def test_bad_dynamic_tasks_through_the_command(tmp_path, capsys, body, culprit):
     """A task file with a bad planner or jump: one line naming it, exit code 2, before any rollout."""
