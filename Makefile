@@ -46,9 +46,10 @@ demo: $(STAMP)
 
 # Test processes (pytest-xdist): one per core, at most 4 (each holds ~2 GB of compiled rollouts). A test
 # file runs in one process, so a module's fixtures are made once; the compile cache is shared; the
-# files go out longest first (tests/conftest.py), not by their number of tests.
+# files go out longest first (tests/conftest.py), not by their number of tests. The log ends with the
+# 25 slowest tests (where the suite's time goes, on the machine that ran it).
 WORKERS ?= $(shell n=$$(nproc 2>/dev/null || echo 1); [ $$n -gt 4 ] && n=4; echo $$n)
-PYTEST  := $(BIN)/python -m pytest -q -n $(WORKERS) --dist loadfile --no-loadscope-reorder
+PYTEST  := $(BIN)/python -m pytest -q -n $(WORKERS) --dist loadfile --no-loadscope-reorder --durations=25
 
 test: $(STAMP) $(CHROMIUM)
 	$(PYTEST) -m "not slow"
