@@ -25,6 +25,7 @@ from legopt.sim import tasks as tk
 from legopt.sim.evaluate import evaluate
 from legopt.sim.problem import problem
 from legopt.sim.initial_state import initial_state
+from legopt.sim.record import Record
 from legopt.sim.tasks import TASKS
 
 SHORT_GAIT = pl.GaitConfig(settle_time=0.1, ramp_time=0.4)
@@ -149,7 +150,8 @@ def test_simulate_cli_writes_mujoco_convention_npz(tmp_path, capsys):
     # 120 steps: the horizon of test_qp_failure's rollout, compiled once
     assert main(["simulate", "--robot", "dog-v3", "--task", "stand", "--steps", "120", "--save", str(out)]) == 0
     d = np.load(out)
-    assert set(d.files) == {"t", "q", "u", "tau", "lam", "contact", "feet_pos"}
+    assert set(d.files) == set(Record._fields)  # the record validate --save writes too
+    assert d["loop_cond"].shape == (120, 4) and np.all(d["loop_cond"] >= 1.0)  # Dog V3's four closed chains
     assert d["q"].shape == (120, 27) and d["u"].shape == (120, 26) and d["tau"].shape == (120, 12)
     assert d["feet_pos"].shape == (120, 4, 3)
     assert np.allclose(np.linalg.norm(d["q"][:, 3:7], axis=1), 1.0)  # qpos quaternion (w, x, y, z)

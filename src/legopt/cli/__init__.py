@@ -141,7 +141,8 @@ def build_parser() -> argparse.ArgumentParser:
     one_task(p)
     control(p)
     steps(p)
-    p.add_argument("--save", default=None, help="write the trajectory (npz: t, q, u, tau, lam, contact, feet_pos) and a PNG beside it")
+    p.add_argument("--save", default=None, help="write the per-step record (npz, sim/record.py's fields: t, q, u, tau, lam, contact, feet_pos, the "
+                   "closed chains' loop_residual and loop_cond, …; validate --save writes the same) and a PNG beside it")
     p = command("evaluate", c.evaluate, show.evaluate, "metrics and tracking figures on the tasks of Table I")
     steps(p)
     task_list(p)

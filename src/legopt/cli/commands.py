@@ -181,8 +181,7 @@ def simulate(args, outputs: Outputs) -> dict:
         from ..report.plots import plot_trajectory
 
         with atomic(save) as tmp, open(tmp, "wb") as f:  # a file object: numpy appends no second ".npz"
-            np.savez(f, t=traj.t, q=traj.q, u=traj.u, tau=traj.tau, lam=traj.lam, contact=traj.contact,
-                     feet_pos=traj.feet_pos)
+            np.savez(f, **traj._asdict())  # every Record field, as validate --save writes MuJoCo's
         topo = design.robot.topology
         png = save.with_suffix(".png")
         with atomic(png) as tmp:
