@@ -395,3 +395,14 @@ def test_cma_then_lbfgs_through_the_cli_on_dog_v3(tmp_path, capsys):
     cma = [e for e in evals if e.get("phase") == "cma" and e["status"] == "ok"]
     assert d["method"] == "cma+lbfgs" and d["cma_evaluations"] == 1 + 2 * 10  # the start, two generations of 10
     assert d["final"]["L"] <= min(e["L"] for e in cma)
+
+
+def test_a_refused_point_says_whether_its_rollout_diverged_or_only_its_gradient():
+    """The journal's reason tells a diverged rollout (a non-finite L: Dog V3's bound study, docs/results.md)
+    from a non-finite gradient at a finite L, and passes a good point."""
+    from legopt.optimize.journal import rejection
+
+    aux = {"qp_primal_max": 1e-12, "qp_dual_max": 1e-12}
+    assert rejection(aux, float("nan"), np.zeros(2), (None, None)) == "the rollout diverged: a non-finite objective"
+    assert rejection(aux, 1.0, np.array([0.0, np.inf]), (None, None)) == "a non-finite gradient at a finite objective"
+    assert rejection(aux, 1.0, np.zeros(2), (None, None)) is None

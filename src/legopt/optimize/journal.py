@@ -8,8 +8,8 @@ that metres, radians and the metric's units do not skew the quasi-Newton model.
 Trial points the model refuses are *rejected*, never a crash and never a silent NaN: a
 linkage that cannot close (or flips its assembly mode) at the stance pose, a rollout whose
 QP stopped converging or that the controller did not carry out (a closed chain that opened, a
-stance foot that left the ground: `Options.max_loop_gap`, `max_stance_error`), or a non-finite
-L or ∇L. Such a point z = z_k + Δ gets the value and
+stance foot that left the ground: `Options.max_loop_gap`, `max_stance_error`), a rollout that
+diverged (a non-finite L), or a non-finite ∇L. Such a point z = z_k + Δ gets the value and
 gradient of the quadratic along Δ that has the iterate's value and slope a = ∇f_kᵀΔ and its
 minimum at θ = refused_step of the way:
 
@@ -42,8 +42,10 @@ def _finite(v):
 
 
 def rejection(aux: dict, value: float, grad, limits) -> str | None:
-    if not (np.isfinite(value) and np.all(np.isfinite(grad))):
-        return "non-finite objective or gradient"
+    if not np.isfinite(value):  # (`legopt evaluate` at the design names the step where it diverged, and why)
+        return "the rollout diverged: a non-finite objective"
+    if not np.all(np.isfinite(grad)):
+        return "a non-finite gradient at a finite objective"
     if not converged(aux["qp_primal_max"], aux["qp_dual_max"]):
         return (f"the QP stopped converging in the rollout (primal residual {aux['qp_primal_max']:.2e}, "
                 f"dual {aux['qp_dual_max']:.2e})")
