@@ -51,6 +51,21 @@ def test_gait_contact_schedules():
     np.testing.assert_allclose((c.sum(1) == 0).mean(), 1 - float(ref.duty_factor), atol=1e-3)
 
 
+def test_gallop_schedule():
+    """The transverse gallop: four beats FR, FL, HR, HL (MIT Cheetah's offsets), each foot down 0.4 of the
+    stride, one flight of a tenth of it, a single foot down for 0.4 of it; its base reference stays level."""
+    c, _, ref = schedule(tk.Task("g", None, 0.4, "gallop", 1.0))
+    np.testing.assert_allclose(c.mean(0), 0.4, atol=1e-3)
+    downs = [np.argmax(np.diff(c[:, f]) > 0) for f in range(4)]  # first touchdown of each foot
+    order = np.argsort(downs).tolist()
+    order = order[order.index(1):] + order[:order.index(1)]
+    assert order == [1, 0, 3, 2]  # FR, FL, HR, HL
+    # 0, 1, 2, 3 feet down for 0.1, 0.4, 0.3, 0.2 of the stride (FL alone, then the flight, then HR alone)
+    np.testing.assert_allclose(np.bincount(c.sum(1).astype(int), minlength=5) / len(c), [0.1, 0.4, 0.3, 0.2, 0.0],
+                               atol=2e-3)
+    assert float(ref.bounce) == 0.0
+
+
 def _derivatives(f, t, eps=1e-6):
     return (f(t + eps) - f(t - eps)) / (2 * eps)
 
@@ -113,8 +128,9 @@ def test_only_gaits_whose_groups_leave_a_gap_fly():
     from legopt.sim import gaits
 
     assert [gaits.flights(g, d) for g, d in (("trot", 0.6), ("trot", 0.5), ("trot", 0.45), ("pace", 0.3),
-                                              ("walk", 0.75), ("pronk", 0.8), ("stand", 0.5), ("jump", 0.5))] \
-        == [0, 0, 2, 2, 0, 1, 0, 0]
+                                              ("walk", 0.75), ("pronk", 0.8), ("stand", 0.5), ("jump", 0.5),
+                                              ("gallop", 0.4))] \
+        == [0, 0, 2, 2, 0, 1, 0, 0, 0]  # (the gallop's one flight follows no group's stance: MPC-carried)
 
 
 def test_gaits_file_loads():
@@ -124,7 +140,7 @@ def test_gaits_file_loads():
 
 
 @pytest.mark.parametrize("body, culprit", [
-    ('[[task]]\nname = "a"\ngait = "gallop"\n', "unknown gait 'gallop'"),
+    ('[[task]]\nname = "a"\ngait = "canter"\n', "unknown gait 'canter'"),
     ('[[task]]\nname = "a"\ngait = "walk"\nduty_factor = 0.6\n', "walk needs duty_factor ≥ 0.75"),
     ('[[task]]\nname = "a"\ngait = "trot"\nduty_factor = 1.2\n', "duty_factor = 1.2 must lie in (0, 1)"),
     ('[[task]]\nname = "a"\ngait = "trot"\nspeed = nan\n', "speed = nan is not a finite number"),

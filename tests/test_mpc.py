@@ -175,6 +175,25 @@ def test_bound_and_pronk_in_both_engines(capsys):
     assert not v["fell"] and abs(v["tracking"]["jump_height_error"]) < 0.1
 
 
+def test_gallop_through_the_command(tmp_path, capsys):
+    """`legopt simulate` on tasks/gallop.toml: Dog V2's first gallop strides under the MPC (150 steps: the
+    0.5 s settle, then 0.75 s of the ramp), the ground's measured forces putting the feet down in the
+    gallop's order FR, FL, HR, HL and lifting all four in its flight. (Over the whole 4.2 s task it sags
+    55 mm with its knees at their torque limit, and falls in MuJoCo: docs/results.md.)"""
+    out = tmp_path / "gallop.npz"
+    assert main(["simulate", "--robot", "dog-v2", "--tasks", str(DYNAMIC.parent / "gallop.toml"), "--task", "gallop-0.4",
+                 "--steps", "150", "--save", str(out), "--json"]) == 0
+    f = json.loads(capsys.readouterr().out)["tracking"]
+    assert f["finite"] and f["qp_failure"] is None and f["height_error_max_m"] < 0.05 and f["roll_pitch_max_deg"] < 3.0
+    d = np.load(out)
+    down = d["grf"][..., 2] > 1e-6  # N: the ground holds the foot (a swing foot's force is round-off, 5e-13 N)
+    assert np.array_equal(down, d["contact"] > 0.5)  # every planned footfall and lift-off, as the forces show
+    late = down[int(0.5 / (d["t"][1] - d["t"][0])) + 1:]  # after the settle
+    touch = np.argsort([int(np.argmax(np.diff(late[:, k].astype(int)) > 0)) for k in range(4)]).tolist()
+    touch = touch[touch.index(1):] + touch[:touch.index(1)]  # (a cycle: from FR's touchdown)
+    assert touch == [1, 0, 3, 2] and (late.sum(1) == 0).any()  # FR, FL, HR, HL; a flight
+
+
 @pytest.mark.parametrize("body, culprit", [
     ('gait = "bound"\nspeed = 0.4\nplanner = "mcp"', "unknown planner 'mcp'"),
     ('gait = "jump"', "a jump needs jump_height > 0"),

@@ -20,6 +20,12 @@ says why they are what they are); the others follow the animal gaits they are na
 * flying-trot — the trot's diagonals at a duty factor below ½ (0.45, a 0.5 s stride), so each
           diagonal's lift-off comes before the other's touchdown: two short flights a stride, the
           base ballistic in each (`flights`; any trot, pace or bound with a duty factor below ½ flies so);
+* gallop — the transverse gallop of MIT Cheetah's convex MPC (Di Carlo et al. 2018, its "galloping"
+          offsets on their FR, FL, HR, HL order): touchdowns FR, FL a fifth of a stride apart, then HR,
+          HL, each foot down 0.4 of a 0.3 s stride; four beats, one foot alone down for 0.4 of the
+          stride, one flight (0.6–0.7 of it, 30 ms) that follows no group's stance, so the base's
+          reference stays level and the MPC carries the body over it (a task of this gait wants
+          planner = "mpc"; on six legs the middle pair between);
 * jump  — a vertical jump: all four feet down but in one flight after a crouch and a push-off
           (planner.jump_profile), the base's apex `jump_height` above its stance height;
 * stand — no foot lifts.
@@ -63,6 +69,9 @@ GAITS = {
     "pace": Gait(lambda i, s, n: s / 2, stride_period=0.5),
     "bound": Gait(lambda i, s, n: i / 2, stride_period=0.3),
     "pronk": Gait(lambda i, s, n: 0.0, duty_factor=0.8, stride_period=0.5, groups=1),
+    # touchdowns FR 0, FL 0.2, HR 0.7, HL 0.9 of a stride on four legs (Cheetah's offsets are lags, ours leads)
+    "gallop": Gait(lambda i, s, n: -((1 - s) / 5 + 0.7 * i / max(n - 1, 1)), duty_factor=0.4, stride_period=0.3,
+                   groups=4),
 }
 
 
