@@ -178,8 +178,9 @@ def test_bound_and_pronk_in_both_engines(capsys):
 def test_gallop_through_the_command(tmp_path, capsys):
     """`legopt simulate` on tasks/gallop.toml: Dog V2's first gallop strides under the MPC (150 steps: the
     0.5 s settle, then 0.75 s of the ramp), the ground's measured forces putting the feet down in the
-    gallop's order FR, FL, HR, HL and lifting all four in its flight. (Over the whole 4.2 s task it sags
-    55 mm with its knees at their torque limit, and falls in MuJoCo: docs/results.md.)"""
+    gallop's order FR, FL, HR, HL and lifting all four in its flight. (Over the whole 4.2 s task its base
+    climbs 55 mm above its reference, the knees at their torque limit, and in MuJoCo it counts as fallen:
+    docs/results.md.)"""
     out = tmp_path / "gallop.npz"
     assert main(["simulate", "--robot", "dog-v2", "--tasks", str(DYNAMIC.parent / "gallop.toml"), "--task", "gallop-0.4",
                  "--steps", "150", "--save", str(out), "--json"]) == 0
