@@ -87,9 +87,8 @@ def simulate(problem, p, guess, ref: pl.Reference, x0=None, world: sc.Disturbanc
     robot, h = problem.robot, problem.h
     topo = robot.topology
     geom = robot.build(p)
-    q0, u0 = initial_state(robot, p, guess)
-    if x0 is not None:
-        q0 = x0
+    q0 = initial_state(robot, p, guess)[0] if x0 is None else x0
+    u0 = jnp.zeros(topo.nv, q0.dtype)  # (initial_state's: the stance is at rest)
     ctrl = controller(problem, geom, ref, q0[:3])
     feet0 = dyn.site_positions(topo, geom, q0)[jnp.array(topo.feet)]
     world = None if world is None else plant.Plant(problem, geom, world, ref.gravity)
@@ -119,10 +118,22 @@ def simulate(problem, p, guess, ref: pl.Reference, x0=None, world: sc.Disturbanc
     # is kept (qp.SOLUTION_NAME), so its interior-point iterations run once, forward only.
     policy = jax.checkpoint_policies.save_only_these_names(SOLUTION_NAME)
     late0 = None if world is None else jnp.zeros((problem.max_latency, topo.nu_act))  # past torques
-    carry = (q0, u0, control_state(ctrl, feet0), late0)
+    carry = _from_the_start((q0, u0, control_state(ctrl, feet0), late0), ref, p)
     if ctrl.mpc is None:
         return jax.lax.scan(jax.checkpoint(step, policy=policy), carry, jnp.arange(problem.steps))[1]
     return _planned(jax.checkpoint(step, policy=policy, static_argnums=(2,)), carry, problem.steps, ctrl.mpc.every)
+
+
+def _from_the_start(carry, ref, p):
+    """The scan's first carry, each float leaf plus an exact zero made of the task's reference and the
+    design. Under vmap, jvp and the adjoint's partial evaluation, JAX finds which carry leaves are
+    batched, have a tangent, or are unknown by re-tracing the step until that set stops growing: a
+    constant leaf (u0 = 0, the planner's flags) or one of the design alone (q0, the same for every task)
+    costs one more pass over the ~8000 equations of a step (~1.5 s each, measured). Tied to both from
+    the start, one pass does; the values are the same bit for bit."""
+    zero = 0.0 * (jnp.asarray(ref.height) + p[0])
+    return jax.tree_util.tree_map(lambda a: a + zero if jnp.issubdtype(jnp.result_type(a), jnp.floating) else a,
+                                  carry)
 
 
 def _planned(step, carry, steps, every):
@@ -148,6 +159,8 @@ def simulate_all(problem, p, guess, x0=None) -> Record:
     task axis (pure JAX: what the objective differentiates). A problem with scenarios rolls out each
     task in each (one flat axis, task-major: row i·S + s is task i in scenario s)."""
     refs = problem.reference(p)
+    if x0 is None:  # the stance is the design's, the same for every task: solved once, outside the batch
+        x0 = initial_state(problem.robot, p, guess)[0]
     if problem.disturbances is None:
         return jax.vmap(lambda ref: simulate(problem, p, guess, ref, x0))(refs)
     S = problem.n_scenarios
