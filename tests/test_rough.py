@@ -171,7 +171,8 @@ def test_gradient_over_rough_ground_is_exact():
     res = evaluate(pb, p)
     assert all(r["status"] == "tracked" for r in res["tasks"].values()), res["tasks"]
     tr = res["trajectories"]
-    g = np.asarray(pl.terrain_height(tr.feet_pos[..., :2], pb.refs.stairs[:, None, None, :], pb.refs.rough[:, None, None],
+    assert pb.refs.stairs is None and pb.refs.jump is None  # (none in this set: not traced)
+    g = np.asarray(pl.terrain_height(tr.feet_pos[..., :2], None, pb.refs.rough[:, None, None],
                                      pb.refs.rough_span[:, None, None, :]))
     assert (np.abs(g) * (np.asarray(tr.contact) > 0.5)).max(axis=(1, 2)).min() > 2e-3  # feet on the field
     J = np.asarray(jax.jit(jax.jacfwd(f))(jnp.asarray(p)))

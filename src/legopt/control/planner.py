@@ -99,14 +99,17 @@ class Reference(NamedTuple):
     bounce: jax.Array         # flights a stride, the base ballistic in each (`bounce_profile`; 0: none, 1: a pronk's, 2: a flying trot's)
     wbc_scale: jax.Array      # (4,) factors on WBCConfig's w_base_lin, w_base_ang, w_swing, w_torque
     gravity: jax.Array        # (3,) g in the task's ground frame, m/s² ((0, 0, −9.81) on the flat: sim/terrain.py)
-    stairs: jax.Array         # (5,) rise, run, count, at of the stairs ahead (`ground_height`; count 0: none)
+    # The stairs, the jump and the rough ground are None where no task of the set has them (`sim.tasks.reference`):
+    # the planner's code for them is then not traced (a quarter of a flat trot's step, measured), and what it
+    # would add is exactly zero; a set where one task has them gives every task its row (zeros: none).
+    stairs: jax.Array = None  # (5,) rise, run, count, at of the stairs ahead (`ground_height`; count 0: none)
                               # and reach, the hips' half spacing along the body (`stairs_pose`)
     mpc: jax.Array = 0.0      # 1.0: the WBC tracks the centroidal MPC's forces (control/mpc.py; a Problem with `mpc`)
-    jump: jax.Array = (0.0, 0.0, 0.0, 0.0, 0.0)  # (5,) a jump (`jump_profile`): its flight's rise H (0: none),
+    jump: jax.Array = None    # (5,) a jump (`jump_profile`): its flight's rise H (0: none),
                               # the crouch's depth and the take-off's extension below and above the stance height,
                               # m, the crouch's duration, s, and the distance it travels forward, m (`jump_travel`)
-    rough: jax.Array = ((0.0,) * 4,) * 8  # (K, 4) rough ground's sinusoids (amplitude, kx, ky, phase; `rough_height`)
-    rough_span: jax.Array = (0.0, 1.0, 0.0, 0.0)  # (4,) where it fades in and over what length, and the
+    rough: jax.Array = None   # (K, 4) rough ground's sinusoids (amplitude, kx, ky, phase; `rough_height`)
+    rough_span: jax.Array = None  # (4,) where it fades in and over what length, and the
                               # hips' half spacings along and across the body (`rough_pose`)
 
 
@@ -117,6 +120,8 @@ def stance_time(spec: Reference):
 def swing_time(spec: Reference):
     """A swing's duration; a jump's swing is its flight."""
     periodic = (1.0 - spec.duty_factor) * spec.stride_period
+    if spec.jump is None:
+        return periodic
     jump = jnp.asarray(spec.jump)
     return jnp.where(jump[0] > 0, _jump_times(spec)[1], periodic)
 
@@ -151,6 +156,8 @@ def jump_profile(t, spec: Reference, cfg: GaitConfig):
     a ballistic flight that rises H more (the base's apex e + H above its stance height: the task's
     jump_height), a landing that brakes at the push-off's acceleration to the crouch's depth, a quintic
     rise back. Zero where the task has no jump."""
+    if spec.jump is None:
+        return _zeros(t)
     jump = jnp.asarray(spec.jump)
     d, e, Tc = jump[1], jump[2], jump[3]
     Tc = jnp.where(Tc > 0, Tc, 1.0)
@@ -177,6 +184,8 @@ def jump_travel(t, spec: Reference, cfg: GaitConfig):
     acceleration over the push-off to the take-off speed v = D / (T_p + T_f), the flight at v, a landing
     that brakes at the same rate (the horizontal twin of `jump_profile`'s push-off and landing). Zero
     for a vertical jump, and without one."""
+    if spec.jump is None:
+        return _zeros(t)
     jump = jnp.asarray(spec.jump)
     Tp, Tf, _, _ = _jump_times(spec)
     v = jump[4] / (Tp + Tf)
@@ -193,9 +202,17 @@ def jump_travel(t, spec: Reference, cfg: GaitConfig):
 
 def in_flight(t, spec: Reference, cfg: GaitConfig):
     """(flag, phase): whether a jump's flight is on at t, and how far through it."""
+    if spec.jump is None:
+        return jnp.zeros(jnp.shape(t), bool), jnp.zeros(jnp.shape(t))
     _, _, t3, t4, _, _ = jump_phases(t, spec, cfg)
     on = (jnp.asarray(spec.jump)[0] > 0) & (t >= t3) & (t < t4)
     return on, jnp.clip((t - t3) / (t4 - t3), 0.0, 1.0)
+
+
+def _zeros(t):
+    """(value, rate, acceleration) of an offset that is not there."""
+    zero = jnp.zeros(jnp.shape(t))
+    return zero, zero, zero
 
 
 # --------------------------------------------------------------------------- schedule
@@ -218,6 +235,8 @@ def contact_schedule(t, spec: Reference, cfg: GaitConfig = GaitConfig()):
     stance = settling | (phase < spec.duty_factor) | jnp.logical_not(jnp.asarray(spec.stepping, bool))
     contact = jnp.where(stance, ones, 0.0)
     swing_phase = jnp.where(stance, 0.0, (phase - spec.duty_factor) / (1.0 - spec.duty_factor))
+    if spec.jump is None:
+        return contact, jnp.clip(swing_phase, 0.0, 1.0)
     flight, flight_phase = in_flight(t, spec, cfg)  # a jump: every foot off the ground in its flight
     return jnp.where(flight, 0.0, contact), jnp.clip(jnp.where(flight, flight_phase, swing_phase), 0.0, 1.0)
 
@@ -357,9 +376,11 @@ def base_reference(t, spec: Reference, cfg: GaitConfig, base0) -> BaseTarget:
     dz = spec.height - base0[2]
     bz, bvz, baz = bounce_profile(t, spec, cfg)
     z, vz, az = base0[2] + dz * Sz + bz, dz * dSz / T + bvz, dz * ddSz / T ** 2 + baz
-    jz, jvz, jaz = jump_profile(t, spec, cfg)
-    z, vz, az = z + jz, vz + jvz, az + jaz
-    jx, jvx, jax = jump_travel(t, spec, cfg)  # a jump cannot turn: along x
+    jx = jvx = jax = 0.0
+    if spec.jump is not None:
+        jz, jvz, jaz = jump_profile(t, spec, cfg)
+        z, vz, az = z + jz, vz + jvz, az + jaz
+        jx, jvx, jax = jump_travel(t, spec, cfg)  # a jump cannot turn: along x
 
     tv = t - cfg.settle_time
     Sv, dSv, _, Iv = _smootherstep(tv / T)
@@ -376,12 +397,15 @@ def base_reference(t, spec: Reference, cfg: GaitConfig, base0) -> BaseTarget:
     vx, ax = vx + jvx, ax + jax
 
     # over stairs the base rises and pitches with the treads under its hips (`stairs_pose`)
-    (hs, dhs, ddhs), (th, dth, ddth) = stairs_pose(x, vx, ax, spec.stairs)
-    z, vz, az = z + hs, vz + dhs, az + ddhs
+    th = dth = ddth = 0.0 * x
+    if spec.stairs is not None:
+        (hs, dhs, ddhs), (th, dth, ddth) = stairs_pose(x, vx, ax, spec.stairs)
+        z, vz, az = z + hs, vz + dhs, az + ddhs
     # over rough ground it rises with the mean ground under its hips, level (`rough_pose`)
-    hr, dhr, ddhr = rough_pose(jnp.stack([x, y, psi]), jnp.stack([vx, vy, W * Sv]),
-                               jnp.stack([ax, ay, W * dSv / T]), spec)
-    z, vz, az = z + hr, vz + dhr, az + ddhr
+    if spec.rough is not None:
+        hr, dhr, ddhr = rough_pose(jnp.stack([x, y, psi]), jnp.stack([vx, vy, W * Sv]),
+                                   jnp.stack([ax, ay, W * dSv / T]), spec)
+        z, vz, az = z + hr, vz + dhr, az + ddhr
     # on a slope the base leans uphill of its feet over the settle (`plumb`), four feet down
     Sl, dSl, ddSl, _ = _smootherstep(t / cfg.settle_time)
     lx, ly = -plumb(spec)
@@ -404,7 +428,9 @@ def base_reference(t, spec: Reference, cfg: GaitConfig, base0) -> BaseTarget:
 def ground_height(x, stairs):
     """Height of the stairs' treads at x (along the heading, the ground frame), above the ground at the
     start: `count` steps of `rise` (negative: down) and depth `run`, the first riser at x = `at`, the last
-    tread the landing beyond. stairs = (rise, run, count, at); count 0: flat, exactly 0."""
+    tread the landing beyond. stairs = (rise, run, count, at); count 0 or None: flat, exactly 0."""
+    if stairs is None:
+        return jnp.zeros(jnp.shape(x))
     rise, run, count, at = stairs[..., 0], stairs[..., 1], stairs[..., 2], stairs[..., 3]
     return rise * jnp.clip(jnp.floor((x - at) / run) + 1.0, 0.0, count)
 
@@ -439,7 +465,10 @@ def stairs_pose(x, vx, ax, stairs):
     """The base over stairs at path position x (velocity vx, acceleration ax along it): its height above
     the start's ground, the mean of the smoothed treads (`smooth_stairs`) under the front and the hind
     hips (stairs[4] ahead of and behind x), and its pitch θ, nose up by the slope between them; each as
-    (value, d/dt, d²/dt²). Exactly zero off stairs."""
+    (value, d/dt, d²/dt²). Exactly zero off stairs (and None: none)."""
+    if stairs is None:
+        zero = 0.0 * x
+        return (zero, zero, zero), (zero, zero, zero)
     reach = stairs[..., 4]
     (hf, dhf, ddhf), (hh, dhh, ddhh) = smooth_stairs(x + reach, stairs), smooth_stairs(x - reach, stairs)
     z = (0.5 * (hf + hh), 0.5 * (dhf + dhh) * vx, 0.5 * (ddhf + ddhh) * vx * vx + 0.5 * (dhf + dhh) * ax)
@@ -455,7 +484,9 @@ def stairs_pose(x, vx, ax, stairs):
 def rough_height(xy, rough, span):
     """Height of rough ground at xy (..., 2) (the ground frame) above the start's ground: the sum of the
     sinusoids rough (..., K, 4) (amplitude, kx, ky, phase), faded in from x = span[0] over span[1] by a
-    quintic (sim/terrain.py). Exactly 0 on the flat (amplitudes 0)."""
+    quintic (sim/terrain.py). Exactly 0 on the flat (amplitudes 0, or None)."""
+    if rough is None:
+        return jnp.zeros(jnp.shape(xy)[:-1])
     wave = jnp.sum(rough[..., 0] * jnp.sin(jnp.sum(xy[..., None, :] * rough[..., 1:3], axis=-1) + rough[..., 3]), axis=-1)
     return _smootherstep((xy[..., 0] - span[..., 0]) / span[..., 1])[0] * wave
 
@@ -530,10 +561,15 @@ def swing_trajectory(liftoff, foothold, swing_phase, spec: Reference):
     bulge halfway over the chord LF (smooth in L and F: `rough_height`).
     """
     lift = jnp.zeros(3, liftoff.dtype).at[2].set(spec.swing_height)
-    mid = 0.5 * (liftoff + foothold)
-    bulge = rough_height(mid[:, :2], spec.rough, spec.rough_span) - 0.5 * (
-        rough_height(liftoff[:, :2], spec.rough, spec.rough_span) + rough_height(foothold[:, :2], spec.rough, spec.rough_span))
-    apex = jnp.where(spec.stairs[2] > 0, _stairs_apex(liftoff, foothold, spec.stairs), mid.at[:, 2].add(bulge)) + lift
+    apex = 0.5 * (liftoff + foothold)
+    if spec.rough is not None:
+        bulge = rough_height(apex[:, :2], spec.rough, spec.rough_span) - 0.5 * (
+            rough_height(liftoff[:, :2], spec.rough, spec.rough_span)
+            + rough_height(foothold[:, :2], spec.rough, spec.rough_span))
+        apex = apex.at[:, 2].add(bulge)
+    if spec.stairs is not None:
+        apex = jnp.where(spec.stairs[2] > 0, _stairs_apex(liftoff, foothold, spec.stairs), apex)
+    apex = apex + lift
     points = jnp.stack([apex, liftoff, apex, foothold, apex], axis=1)     # (4, 5, 3)
     pos, dpos, ddpos = jax.vmap(catmull_rom_padded)(points, swing_phase)
     sdot = 1.0 / swing_time(spec)        # swing_phase is linear in time: no s-ddot term
@@ -627,16 +663,20 @@ def plan(c, state: PlannerState, t, base_vel, hip_pos_world, feet_pos):
     # Over stairs that ground is the tread the swing aimed at, chosen at lift-off (`tread_of` the
     # foothold then) and kept through the swing, so the foothold moves within it, never across an edge.
     stairs = spec.stairs
-    tread_z = lambda tread: state.ground_z + stairs[0] * jnp.clip(tread + 1.0, 0.0, stairs[2])  # noqa: E731
+    tread_z = lambda tread: state.ground_z if stairs is None else \
+        state.ground_z + stairs[0] * jnp.clip(tread + 1.0, 0.0, stairs[2])  # noqa: E731
     rough = lambda xy: rough_height(xy, spec.rough, spec.rough_span)  # noqa: E731 (and over rough ground, its height)
-    stance_pos = jnp.where(landed, feet_pos.at[:, 2].set(tread_z(state.tread) + rough(feet_pos[:, :2])), state.stance_pos)
+    stance_z = tread_z(state.tread) if spec.rough is None else tread_z(state.tread) + rough(feet_pos[:, :2])
+    stance_pos = jnp.where(landed, feet_pos.at[:, 2].set(stance_z), state.stance_pos)
     liftoff_phase = jnp.where(lifted[:, 0], swing_phase, state.liftoff_phase)
 
     time_to_touchdown = (1.0 - swing_phase) * swing_time(spec)
     foothold = raibert_foothold(hip_pos_world, base_vel, base.vel, time_to_touchdown,
                                 state.ground_z, spec)
-    tread = jnp.where(lifted[:, 0], tread_of(foothold[:, 0], stairs), state.tread)
-    foothold = jnp.stack([on_tread(foothold[:, 0], tread, stairs), foothold[:, 1], tread_z(tread)], axis=1)
+    tread = state.tread
+    if stairs is not None:
+        tread = jnp.where(lifted[:, 0], tread_of(foothold[:, 0], stairs), state.tread)
+        foothold = jnp.stack([on_tread(foothold[:, 0], tread, stairs), foothold[:, 1], tread_z(tread)], axis=1)
     # over rough ground the foothold's height is the field's under it, but on a swing's last two steps
     # the field's where the foot will land, its x, y carried on to second order from their last two
     # steps: they trail the foothold (which moves with the measured velocity; the swing is soft there,
@@ -644,10 +684,11 @@ def plan(c, state: PlannerState, t, base_vel, hip_pos_world, feet_pos):
     # foot landed up to 1.5 mm off the field at 8.7° (Dog V2, tasks/rough.toml, measured)
     landing = (1.0 - contact) * contact_schedule(t + 2.0 * h, spec, cfg)[0]
     d = feet_pos[:, :2] - (feet_pos[:, :2] if state.feet_xy is None else state.feet_xy)
-    dd = d - (d if state.feet_dxy is None else state.feet_dxy)
-    k = (2.0 - contact_schedule(t + h, spec, cfg)[0])[:, None]  # steps to touchdown, on those two
-    lands = feet_pos[:, :2] + k * d + 0.5 * k * (k + 1.0) * dd
-    foothold = foothold.at[:, 2].add(rough(jnp.where(landing[:, None] > 0.5, lands, foothold[:, :2])))
+    if spec.rough is not None:
+        dd = d - (d if state.feet_dxy is None else state.feet_dxy)
+        k = (2.0 - contact_schedule(t + h, spec, cfg)[0])[:, None]  # steps to touchdown, on those two
+        lands = feet_pos[:, :2] + k * d + 0.5 * k * (k + 1.0) * dd
+        foothold = foothold.at[:, 2].add(rough(jnp.where(landing[:, None] > 0.5, lands, foothold[:, :2])))
 
     def phase_at(dt, in_stance):   # swing phase at t + dt, `in_stance` where the foot is down then
         c, s = contact_schedule(t + dt, spec, cfg)
@@ -656,6 +697,26 @@ def plan(c, state: PlannerState, t, base_vel, hip_pos_world, feet_pos):
     s0 = liftoff_phase[:, None]
     phases = jnp.stack([phase_at(-h, 0.0), swing_phase, phase_at(h, 1.0)], axis=1)    # (4, 3)
     x = swing_trajectory(liftoff_pos, foothold, jnp.clip((phases - s0) / (1.0 - s0), 0.0, 1.0), spec)[0]
+    if spec.jump is not None:
+        x, foothold = _jump_feet(c, x, foothold, liftoff_pos, t)
+    sw_pos, sw_vel, sw_acc = x[:, 1], (x[:, 1] - x[:, 0]) / h, (x[:, 2] - 2.0 * x[:, 1] + x[:, 0]) / h ** 2
+
+    down = is_down[:, None]
+    targets = Targets(
+        base=base,
+        feet_pos=jnp.where(down, stance_pos, sw_pos),
+        feet_vel=jnp.where(down, 0.0, sw_vel),
+        feet_acc=jnp.where(down, 0.0, sw_acc),
+        contact=contact,
+        landing=landing,
+        foothold=foothold,
+    )
+    return PlannerState(liftoff_pos, stance_pos, contact, state.ground_z, liftoff_phase, tread, feet_pos[:, :2], d), targets
+
+
+def _jump_feet(c, x, foothold, liftoff_pos, t):
+    """The swing samples x (4, 3 times, 3) and the footholds of a jump's feet (c: as `plan`'s)."""
+    spec, cfg, h = c.ref, c.gait, c.h
     # a jump's feet rise with the base through the flight, the legs as they took off: the base's
     # reference then stays the CoM's ballistic path (legs drawn up under a flying body lower it:
     # Dog V2's 0.10 m jump peaked 17 mm under its reference with Catmull-Rom swings, measured)
@@ -671,17 +732,5 @@ def plan(c, state: PlannerState, t, base_vel, hip_pos_world, feet_pos):
     ahead = jnp.stack([jump_travel(jnp.minimum(t + dt, t4), spec, cfg)[0] - jump_travel(t3, spec, cfg)[0]
                        + reach * _smootherstep((t + dt - t3) / Tf)[0] for dt in (-h, 0.0, h)])  # (held from t4)
     x = x.at[:, :, 0].set(jnp.where(jump[4] != 0, liftoff_pos[:, 0:1] + ahead, x[:, :, 0]))
-    sw_pos, sw_vel, sw_acc = x[:, 1], (x[:, 1] - x[:, 0]) / h, (x[:, 2] - 2.0 * x[:, 1] + x[:, 0]) / h ** 2
-
-    down = is_down[:, None]
     foothold = jnp.where(jump[4] != 0, foothold.at[:, 0].set(liftoff_pos[:, 0] + jump[4]), foothold)  # (the MPC's)
-    targets = Targets(
-        base=base,
-        feet_pos=jnp.where(down, stance_pos, sw_pos),
-        feet_vel=jnp.where(down, 0.0, sw_vel),
-        feet_acc=jnp.where(down, 0.0, sw_acc),
-        contact=contact,
-        landing=landing,
-        foothold=foothold,
-    )
-    return PlannerState(liftoff_pos, stance_pos, contact, state.ground_z, liftoff_phase, tread, feet_pos[:, :2], d), targets
+    return x, foothold

@@ -252,7 +252,10 @@ def reference(items, robot=None, gait: GaitConfig | None = None) -> Reference:
                          wbc_scale=(1.0,) * 4, mpc=float(t.planner == "mpc"), jump=jump, gravity=tuple(terrain.gravity(t.slope, t.cross_slope)), stairs=terrain.stairs(t, reach),
                          **dict(zip(("rough", "rough_span"), terrain.rough(t, hips))), **n))
     arr = lambda k: jnp.asarray(rows[0][k] if single else [r[k] for r in rows], dtype=float)  # noqa: E731
-    return Reference(**{k: arr(k) for k in Reference._fields})
+    # what no task has is left out (None: the planner does not trace it; control/planner.Reference)
+    absent = {"stairs": not any(t.stairs_rise for t in ts), "jump": not any(t.jump_height for t in ts),
+              "rough": not any(t.rough_height for t in ts), "rough_span": not any(t.rough_height for t in ts)}
+    return Reference(**{k: None if absent.get(k) else arr(k) for k in Reference._fields})
 
 
 def _jump(t: Task, robot=None) -> tuple[float, float, float, float, float]:

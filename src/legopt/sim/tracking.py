@@ -76,7 +76,8 @@ def pitch_reference_deg(base_ref, stairs):
     """(N,) the base's pitch reference, degrees, at the reference positions base_ref (N, 3): zero but
     over stairs (planner.stairs_pose)."""
     x = jnp.asarray(np.asarray(base_ref)[:, 0])
-    return np.degrees(np.asarray(pl.stairs_pose(x, 0.0 * x, 0.0 * x, jnp.asarray(stairs))[1][0]))
+    stairs = None if stairs is None else jnp.asarray(stairs)
+    return np.degrees(np.asarray(pl.stairs_pose(x, 0.0 * x, 0.0 * x, stairs)[1][0]))
 
 
 def stance_drift(rec):
@@ -130,7 +131,7 @@ def tracking(rec, problem, i: int, stride_period: float | None = None) -> dict:
     fric = np.where(c[..., 0], np.maximum(fric, -lam[..., 2]), 0.0)
     feet = np.asarray(rec.feet_pos)
     ref = jax.tree_util.tree_map(lambda a: jnp.asarray(a)[i], problem.refs)
-    stairs = np.asarray(ref.stairs)
+    stairs = ref.stairs
     above = ground_clearance(feet, ref)  # height of each foot above the ground under it
     rp = roll_pitch_deg(q) - np.stack([0.0 * q[:, 0], pitch_reference_deg(rec.base_ref, stairs)], axis=-1)
     figures = {

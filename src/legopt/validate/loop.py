@@ -206,9 +206,9 @@ def validate(problem: Problem, p, task=0, settings: Settings = Settings(), pertu
     coulomb = None if drv is None or not np.any(np.asarray(drv.friction)) else np.asarray(drv.friction)
     bounds = jax.jit(partial(torque_bounds, topo, ctrl.geom))  # one compiled call a step, not a dozen eager ops
 
-    stairs = jnp.asarray(np.asarray(problem.refs.stairs)[0])
+    stairs = None if problem.refs.stairs is None else jnp.asarray(np.asarray(problem.refs.stairs)[0])
     pitch_ref = None  # over stairs the base pitches with them: a fall is a pitch away from the reference's
-    if float(stairs[2]) > 0:
+    if stairs is not None and float(stairs[2]) > 0:
         pitch_ref = jax.jit(lambda x: jnp.degrees(pl.stairs_pose(x, 0.0 * x, 0.0 * x, stairs)[1][0]))
     rows: list[Record] = []
     delayed: list[np.ndarray] = []
@@ -353,8 +353,8 @@ def _tracking(tr: Record, problem: Problem, tau_lim, foot_radius: float, stride_
         "time_offset_max_s": float(np.abs(tr.time_engine - tr.t).max()),
         # how deep the foot spheres sink into the soft ground (site = sphere centre), the tread or the rough ground under them
         "foot_penetration_max_m": float(np.maximum(foot_radius - tr.feet_pos[..., 2] + np.asarray(pl.terrain_height(
-            jnp.asarray(tr.feet_pos[..., :2]), *(jnp.asarray(a)[0] for a in (problem.refs.stairs, problem.refs.rough,
-                                                                              problem.refs.rough_span)))), 0.0).max()),
+            jnp.asarray(tr.feet_pos[..., :2]), *(None if a is None else jnp.asarray(a)[0] for a in (
+                problem.refs.stairs, problem.refs.rough, problem.refs.rough_span)))), 0.0).max()),
     })
     return out
 
