@@ -228,9 +228,7 @@ def stance_height_error(trajs, refs, rows=None):
     those rollouts only), m: its height at the start (the flat ground it stood on) and the rise of the
     task's ground under it (refs: the tasks' Reference rows, (T, …): stairs and rough ground)."""
     f = trajs.feet_pos  # (T, N, n_feet, 3); each task's rows over its steps and feet
-    s = (None if refs.stairs is None else refs.stairs[:, None, None, :],
-         None if refs.rough is None else refs.rough[:, None, None],
-         None if refs.rough_span is None else refs.rough_span[:, None, None, :])
+    s = jax.tree_util.tree_map(lambda a: a[:, None, None], (refs.stairs, refs.rough, refs.rough_span))  # (None stays None)
     step = pl.terrain_height(f[..., :2], *s) - pl.terrain_height(f[..., :1, :, :2], *s)
     on = trajs.contact > 0.5
     if rows is not None:

@@ -353,8 +353,8 @@ def _tracking(tr: Record, problem: Problem, tau_lim, foot_radius: float, stride_
         "time_offset_max_s": float(np.abs(tr.time_engine - tr.t).max()),
         # how deep the foot spheres sink into the soft ground (site = sphere centre), the tread or the rough ground under them
         "foot_penetration_max_m": float(np.maximum(foot_radius - tr.feet_pos[..., 2] + np.asarray(pl.terrain_height(
-            jnp.asarray(tr.feet_pos[..., :2]), *(None if a is None else jnp.asarray(a)[0] for a in (
-                problem.refs.stairs, problem.refs.rough, problem.refs.rough_span)))), 0.0).max()),
+            jnp.asarray(tr.feet_pos[..., :2]), *jax.tree_util.tree_map(
+                lambda a: jnp.asarray(a)[0], (problem.refs.stairs, problem.refs.rough, problem.refs.rough_span)))), 0.0).max()),
     })
     return out
 
