@@ -5,8 +5,11 @@ closed chains are inside it) over all four tasks; every metric is checked at onc
 the Jacobian of the loss vector (L_smav, L_pq, L_pzr). The full horizon is the slow tier.
 
 FD conditioning: a component is judged well conditioned when central differences with
-steps h and 2h agree to 1e-5 relative to the gradient's scale (the FD error is then an
-order below the tolerance); those components must match AD to 1e-4 relative.
+steps h and 2h agree to 1e-5 relative to the gradient's scale; those components must match
+AD to 1e-4 relative, plus FD's own uncertainty there, |FD(h) − FD(2h)| relative: a component
+a twentieth of the scale may carry FD noise of the tolerance's size (measured over 4 × 508
+steps: PQ's ∂/∂ξ at paper:V3-PZR, 106.4768 by AD, 106.4762 / 106.4657 / 106.4710 / 106.4730 by
+FD at h = 5e-9, 1e-8, 2e-8, 4e-8, scattered about AD, none converging elsewhere).
 
 Dog V3 is checked at the paper's optimized designs: the Table II initial designs drive the
 lower pantograph within ~1° of flat while trotting (passive-joint κ ≈ 2000), where the loss
@@ -46,8 +49,10 @@ def check_against_fd(J_ad, f, p, step=FD_STEP):
     scale = np.abs(fd1).max(axis=1, keepdims=True)
     well = np.abs(fd1 - fd2) <= 1e-5 * scale
     assert well.mean() >= 0.8, f"FD badly conditioned for most components: {np.abs(fd1 - fd2) / scale}"
-    rel = np.abs(J_ad - fd1) / np.maximum(np.abs(fd1), 1e-3 * scale)
-    assert rel[well].max() <= 1e-4, f"AD vs FD relative error {rel.max(axis=0)}"
+    denom = np.maximum(np.abs(fd1), 1e-3 * scale)
+    rel = np.abs(J_ad - fd1) / denom
+    over = (rel - np.abs(fd1 - fd2) / denom)[well]
+    assert over.max() <= 1e-4, f"AD vs FD relative error {rel.max(axis=0)} (FD's own {(np.abs(fd1 - fd2) / denom).max(axis=0)})"
     return rel, well
 
 
