@@ -15,6 +15,7 @@ import pytest
 from helpers import assert_one_line_error
 from legopt.cli import main
 from legopt.control import planner as pl
+from legopt.control.wbc import WBCConfig, friction_pyramid
 from legopt.designs import get_robot
 from legopt.errors import ConfigError
 from legopt.optimize.objective import FD_STEP
@@ -85,6 +86,23 @@ def test_field_and_base_reference():
                    for dx, dy in ((0.3, 0.1), (0.3, -0.1), (-0.3, 0.1), (-0.3, -0.1))]
         mean = float(jnp.mean(pl.rough_height(jnp.asarray(corners), ref.rough, ref.rough_span)))
         assert float(b.pos[2]) - 0.48 == pytest.approx(mean, abs=1e-12)
+
+
+def test_rough_normal():
+    """The friction pyramid's normal is the field's: (−∂h/∂x, −∂h/∂y, 1) normalised, the gradient of
+    `rough_height` (fade included) by AD; exactly +z on a flat task, where the pyramid is the flat one."""
+    robot = get_robot("dog-v2")
+    ref = tk.reference(_rough(0.02, 0.5), robot)
+    xy = jnp.asarray(np.random.default_rng(2).uniform([0.0, -1.0], [3.0, 1.0], (64, 2)))  # across the fade too
+    grad = jax.vmap(jax.grad(lambda p: pl.rough_height(p, ref.rough, ref.rough_span)))(xy)
+    n = jnp.concatenate([-grad, jnp.ones((64, 1))], axis=1)
+    np.testing.assert_allclose(pl.rough_normal(xy, ref.rough, ref.rough_span), n / jnp.linalg.norm(n, axis=1, keepdims=True),
+                               atol=1e-14)
+    still = ref.rough.at[:, 0].set(0.0)  # a flat task's row in a set with rough ground: amplitudes 0
+    np.testing.assert_array_equal(np.abs(pl.rough_normal(xy, still, ref.rough_span)), np.tile([0.0, 0.0, 1.0], (64, 1)))
+    mu = WBCConfig().mu
+    np.testing.assert_array_equal(np.abs(friction_pyramid(jnp.array([0.0, 0.0, 1.0]), mu)),
+                                  [[1, 0, mu], [1, 0, mu], [0, 1, mu], [0, 1, mu], [0, 0, 1]])
 
 
 def test_bad_rough_ground_is_refused(tmp_path, capsys):
@@ -175,5 +193,14 @@ def test_gradient_over_rough_ground_is_exact():
     g = np.asarray(pl.terrain_height(tr.feet_pos[..., :2], None, pb.refs.rough[:, None, None],
                                      pb.refs.rough_span[:, None, None, :]))
     assert (np.abs(g) * (np.asarray(tr.contact) > 0.5)).max(axis=(1, 2)).min() > 2e-3  # feet on the field
+    # every stance foot's ground force inside the friction pyramid on the field's normal under it (the WBC's
+    # inequality; the interior point keeps it strict), though not inside the flat pyramid's
+    n = np.asarray(pl.rough_normal(jnp.asarray(tr.feet_pos[..., :2]), pb.refs.rough[:, None, None],
+                                   pb.refs.rough_span[:, None, None, :]))
+    rows = np.asarray(friction_pyramid(jnp.asarray(n), WBCConfig().mu))  # (T, N, feet, 5, 3)
+    down = np.asarray(tr.contact) > 0.5
+    assert np.einsum("...kl,...l->...k", rows, np.asarray(tr.grf))[down].max() < 0.0
+    tilt = np.degrees(np.arccos(n[..., 2][down]))
+    assert tilt.max() > 5.0, tilt.max()  # (the field tilts the pyramids)
     J = np.asarray(jax.jit(jax.jacfwd(f))(jnp.asarray(p)))
     check_against_fd(J, jax.jit(f), p, FD_STEP)

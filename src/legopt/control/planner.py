@@ -30,7 +30,7 @@ __all__ = [
     "GaitConfig", "Reference", "stance_time", "swing_time",
     "contact_schedule", "catmull_rom", "catmull_rom_padded",
     "BaseTarget", "base_reference", "raibert_foothold", "swing_trajectory",
-    "ground_height", "tread_of", "on_tread", "smooth_stairs", "stairs_pose", "rough_height", "terrain_height", "rough_pose",
+    "ground_height", "tread_of", "on_tread", "smooth_stairs", "stairs_pose", "rough_height", "rough_normal", "terrain_height", "rough_pose",
     "PlannerState", "Targets", "planner_init", "plan",
 ]
 
@@ -491,6 +491,18 @@ def rough_height(xy, rough, span):
     return _smootherstep((xy[..., 0] - span[..., 0]) / span[..., 1])[0] * wave
 
 
+def rough_normal(xy, rough, span):
+    """Unit normal (..., 3) of the rough ground at xy (..., 2) (`rough_height`'s field, ground frame):
+    (−∂h/∂x, −∂h/∂y, 1) normalised; exactly (0, 0, 1) where the field is flat."""
+    S, dS = _smootherstep((xy[..., 0] - span[..., 0]) / span[..., 1])[:2]
+    arg = jnp.sum(xy[..., None, :] * rough[..., 1:3], axis=-1) + rough[..., 3]
+    wave = jnp.sum(rough[..., 0] * jnp.sin(arg), axis=-1)
+    slope = S[..., None] * jnp.sum((rough[..., 0] * jnp.cos(arg))[..., None] * rough[..., 1:3], axis=-2)
+    slope = slope.at[..., 0].add(dS / span[..., 1] * wave)
+    n = jnp.concatenate([-slope, jnp.ones_like(slope[..., :1])], axis=-1)
+    return n / jnp.linalg.norm(n, axis=-1, keepdims=True)
+
+
 def terrain_height(xy, stairs, rough, span):
     """Height of the ground at xy (..., 2) above the start's: the stairs' tread (`ground_height`) and the
     rough ground (`rough_height`), a Reference's rows stairs, rough and rough_span broadcast to xy's."""
@@ -614,6 +626,7 @@ class Targets(NamedTuple):
     foothold: jax.Array = None  # (4, 3) where each swing lands (the MPC's lever arms: control/mpc.py)
     forces: jax.Array = None    # (4, 3) ground forces the WBC tracks on the feet down (the MPC's plan; None: none)
     forces_on: jax.Array = None  # (4,) 1.0 where the plan holds the foot down
+    normals: jax.Array = None   # (4, 3) the ground's normal under each stance foot (rough ground; None: +z)
 
 
 def planner_init(feet_pos) -> PlannerState:
@@ -710,6 +723,8 @@ def plan(c, state: PlannerState, t, base_vel, hip_pos_world, feet_pos):
         contact=contact,
         landing=landing,
         foothold=foothold,
+        # over rough ground the friction pyramid stands on the field's normal where the foot stands
+        normals=None if spec.rough is None else rough_normal(stance_pos[:, :2], spec.rough, spec.rough_span),
     )
     return PlannerState(liftoff_pos, stance_pos, contact, state.ground_z, liftoff_phase, tread, feet_pos[:, :2], d), targets
 

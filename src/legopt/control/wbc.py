@@ -11,7 +11,8 @@ Equalities A z = b (eq. 6):
 Inequalities G z ≤ l:
   * |τ| ≤ τ̄, each actuator's torque limit (eq. 7; the topology's `torque_limits`), and within it,
     for a robot with motors, their torque–speed lines at the measured speeds (model/drive.py)
-  * friction pyramid on stance feet (Bellicoso et al. 2016, eq. 29): |λx|, |λy| ≤ μ λz, λz ≥ 0;
+  * friction pyramid on stance feet (Bellicoso et al. 2016, eq. 29): |λx|, |λy| ≤ μ λz, λz ≥ 0 (over rough
+    ground on the field's normal under the foot);
     a swing foot's rows become 0 ≤ 1 so the interior point keeps a strict interior.
 Objective ½ zᵀQz + cᵀz: weighted least squares of base 6-D tracking (PD on the planner's
 reference), swing-foot tracking, torque minimisation, plus a small regularisation of u̇
@@ -114,6 +115,15 @@ def _orientation_error(R, rpy):
     return 0.5 * jnp.array([E[2, 1], E[0, 2], E[1, 0]])
 
 
+def friction_pyramid(n, mu):
+    """The friction pyramid's rows (..., 5, 3) on unit normals n (..., 3): |λ·t₁|, |λ·t₂| ≤ μ λ·n, λ·n ≥ 0,
+    t₁ the x axis projected onto the tangent plane, t₂ = n × t₁ (n = +z gives the flat pyramid exactly)."""
+    t1 = jnp.zeros_like(n).at[..., 0].set(1.0) - n[..., :1] * n
+    t1 = t1 / jnp.linalg.norm(t1, axis=-1, keepdims=True)
+    t2 = jnp.cross(n, t1)
+    return jnp.stack([t1 - mu * n, -t1 - mu * n, t2 - mu * n, -t2 - mu * n, -n], axis=-2)
+
+
 def assemble(c, q, u, D: Dynamics, base_R, tg: Targets) -> QP:
     """The QP of one control step at the measured state (q, u) (D: its dynamics; base_R: the base's
     rotation; c: the step's control.step.Controller: its topology, geometry, WBCConfig, step h, and
@@ -191,8 +201,13 @@ def assemble(c, q, u, D: Dynamics, base_R, tg: Targets) -> QP:
         lo, hi = torque_bounds(topo, geom, u)
         l_tau = jnp.concatenate([hi, -lo])
     mu = cfg.mu
-    pyramid = jnp.array([[1.0, 0.0, -mu], [-1.0, 0.0, -mu], [0.0, 1.0, -mu], [0.0, -1.0, -mu], [0.0, 0.0, -1.0]])
-    G_fr = jnp.pad(jnp.kron(jnp.diag(c_flag), pyramid), ((0, 0), (nv + nt, nl + len(planar))))  # a pyramid per stance foot
+    if tg.normals is None:  # flat ground (a slope's is the ground frame's z)
+        pyramid = jnp.array([[1.0, 0.0, -mu], [-1.0, 0.0, -mu], [0.0, 1.0, -mu], [0.0, -1.0, -mu], [0.0, 0.0, -1.0]])
+        G_fr = jnp.kron(jnp.diag(c_flag), pyramid)
+    else:  # over rough ground each foot's pyramid on the normal under it (its edges along x and y as on the flat)
+        rows = c_flag[:, None, None] * friction_pyramid(tg.normals, mu)  # (nf, 5, 3), block-diagonal below
+        G_fr = jnp.einsum("ij,ikl->ikjl", jnp.eye(nf), rows).reshape(5 * nf, nλ)
+    G_fr = jnp.pad(G_fr, ((0, 0), (nv + nt, nl + len(planar))))  # a pyramid per stance foot
     l_fr = jnp.repeat(1.0 - c_flag, 5)
     G = jnp.concatenate([G_tau, G_fr])
     l = jnp.concatenate([l_tau, l_fr])
