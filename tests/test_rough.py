@@ -204,3 +204,25 @@ def test_gradient_over_rough_ground_is_exact():
     assert tilt.max() > 5.0, tilt.max()  # (the field tilts the pyramids)
     J = np.asarray(jax.jit(jax.jacfwd(f))(jnp.asarray(p)))
     check_against_fd(J, jax.jit(f), p, FD_STEP)
+
+
+def test_friction_checks_on_the_field_s_normal():
+    """The scenarios' friction demand and slip penalty read a force against the ground's normal under the
+    foot: a force along a tilted normal needs no friction, one along +z there needs tan(tilt); with +z
+    normals they equal the flat ground's exactly; through a vmap, with None for flat ground, as the objective calls them."""
+    from legopt.sim import scenarios as sc
+
+    tilt = np.radians(20.0)
+    n = jnp.array([[[-np.sin(tilt), 0.0, np.cos(tilt)]]])  # (N = 1, one foot, 3)
+    down = jnp.ones((1, 1))
+    assert float(sc.friction_demand(300.0 * n, down, n)) == pytest.approx(0.0, abs=1e-12)
+    up = jnp.array([[[0.0, 0.0, 300.0]]])
+    assert float(sc.friction_demand(up, down, n)) == pytest.approx(np.tan(tilt), rel=1e-12)
+    assert float(sc.slip_penalty(up, down, 0.3, 300.0, n)) > 0.0 == float(sc.slip_penalty(up, down, 0.3, 300.0))
+    f = jnp.asarray(np.random.default_rng(3).normal([0, 0, 100], 30, (5, 4, 3)))
+    z, on = jnp.tile(jnp.array([0.0, 0.0, 1.0]), (5, 4, 1)), jnp.ones((5, 4))
+    assert float(sc.friction_demand(f, on, z)) == float(sc.friction_demand(f, on))
+    assert float(sc.slip_penalty(f, on, 0.2, 50.0, z)) == float(sc.slip_penalty(f, on, 0.2, 50.0))
+    both = jax.vmap(sc.slip_penalty, (0, 0, 0, None, 0))
+    np.testing.assert_array_equal(both(f[None], on[None], jnp.array([0.2]), 50.0, None),
+                                  both(f[None], on[None], jnp.array([0.2]), 50.0, z[None]))

@@ -184,8 +184,9 @@ def losses_of(problem: Problem, barrier: Barrier, trajs, p):
     if problem.disturbances is not None:  # and where a scenario's stance feet would slip or pull on the ground
         T, S = len(problem.tasks), problem.n_scenarios
         mu = jnp.tile(problem.disturbances.friction, T)
-        aux["friction_excess_max"] = jnp.max(sc.friction_demand(trajs.grf, trajs.contact) - mu)
-        per_row = jax.vmap(sc.slip_penalty, (0, 0, 0, None))(trajs.grf, trajs.contact, mu, ctx.mass * GRAVITY)
+        normals = sc.ground_normals(trajs.feet_pos, ground.rough, ground.rough_span)
+        aux["friction_excess_max"] = jnp.max(sc.friction_demand(trajs.grf, trajs.contact, normals) - mu)
+        per_row = jax.vmap(sc.slip_penalty, (0, 0, 0, None, 0))(trajs.grf, trajs.contact, mu, ctx.mass * GRAVITY, normals)
         slip = problem.weights @ (per_row.reshape(T, S) @ problem.scenario_weights) / jnp.sum(problem.weights)
         aux["slip"] = slip
         slip = problem.robust.slip_weight * slip

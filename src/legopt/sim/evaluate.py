@@ -102,7 +102,9 @@ def evaluate(problem, p) -> dict:
     names = [sc.name for sc in problem.scenarios]
     out_trajs, extra = trajs, {}
     if problem.disturbances is not None:
-        demand = np.asarray(scn.friction_demand(trajs.grf, trajs.contact)).reshape(len(problem.tasks), S)
+        rough, span = jax.tree_util.tree_map(lambda a: jnp.repeat(a, S, axis=0), (refs.rough, refs.rough_span))
+        normals = scn.ground_normals(jnp.asarray(trajs.feet_pos), rough, span)
+        demand = np.asarray(scn.friction_demand(trajs.grf, trajs.contact, normals)).reshape(len(problem.tasks), S)
         worlds = {}
         for s, name in enumerate(names):
             mu = float(problem.disturbances.friction[s])

@@ -34,6 +34,7 @@ from typing import NamedTuple
 import jax.numpy as jnp
 import numpy as np
 
+from ..control import planner as pl
 from ..errors import ConfigError
 from ..model.mjcf import FRICTION
 from ..model.tree import Geometry, joint_positions, total_mass
@@ -222,23 +223,42 @@ def pushing(d: Disturbance, k):
     return (k >= d.push_step) & (k < d.push_step + PUSH_STEPS)
 
 
-def friction_demand(grf, contact):
+def ground_normals(feet_pos, rough, span):
+    """The ground's unit normal under each foot, (R, N, n_feet, 3) for feet_pos (R, N, n_feet, 3) of R
+    rollouts whose grounds are rows of a Reference's rough (R, K, 4) and rough_span (R, 4): over rough
+    ground the field's (`planner.rough_normal`, where the WBC stands each foot's pyramid); None where
+    no row has rough ground (+z, the ground frame's)."""
+    if rough is None:
+        return None
+    return pl.rough_normal(feet_pos[..., :2], rough[:, None, None], span[:, None, None, :])
+
+
+def _normal_and_tangential(grf, normals):
+    """(f_n, f_t (…, 3)) of forces (…, 3) on the ground of unit normals (…, 3) (None: +z)."""
+    if normals is None:
+        return grf[..., 2], grf[..., :2]
+    fn = jnp.sum(grf * normals, axis=-1)
+    return fn, grf - fn[..., None] * normals
+
+
+def friction_demand(grf, contact, normals=None):
     """The friction coefficient each stance foot's force needs on a Coulomb ground (a circular cone),
     ‖f_t‖ / f_n, its largest over the steps and feet (the WBC bounds each of f_x, f_y by μ f_n, a
-    pyramid whose corners need √2 μ) ((…, N, n_feet, 3) forces in the ground frame, (…, N, n_feet) contact flags);
-    a pull (f_n ≤ 0) needs an infinite one."""
-    ft = jnp.linalg.norm(grf[..., :2], axis=-1)
-    fn = grf[..., 2]
+    pyramid whose corners need √2 μ) ((…, N, n_feet, 3) forces in the ground frame, (…, N, n_feet) contact flags,
+    the ground's normals under the feet, `ground_normals`); a pull (f_n ≤ 0) needs an infinite one."""
+    fn, ft = _normal_and_tangential(grf, normals)
+    ft = jnp.linalg.norm(ft, axis=-1)
     need = jnp.where(fn > 0, ft / jnp.where(fn > 0, fn, 1.0), jnp.inf)
     return jnp.max(jnp.where(contact > 0.5, need, 0.0), axis=(-2, -1))
 
 
-def slip_penalty(grf, contact, mu, weight):
+def slip_penalty(grf, contact, mu, weight, normals=None):
     """The time mean of Σ_feet max(0, ‖f_t‖ − μ f_n)² / (m g)² over a rollout's stance steps ((N, n_feet, 3)
-    forces, (N, n_feet) flags, the scenario's μ, the robot's weight m g): zero while every stance force
-    lies in the friction cone, smooth (C¹) where one leaves it or a foot pulls on the ground."""
-    ft = jnp.sqrt(grf[..., 0] ** 2 + grf[..., 1] ** 2 + 1e-12)
-    out = jnp.maximum(ft - mu * grf[..., 2], 0.0) / weight
+    forces, (N, n_feet) flags, the scenario's μ, the robot's weight m g, the ground's normals or None):
+    zero while every stance force lies in the friction cone, smooth (C¹) where one leaves it or a foot
+    pulls on the ground."""
+    fn, ft = _normal_and_tangential(grf, normals)
+    out = jnp.maximum(jnp.sqrt(jnp.sum(ft**2, axis=-1) + 1e-12) - mu * fn, 0.0) / weight
     return jnp.mean(jnp.sum(jnp.where(contact > 0.5, out**2, 0.0), axis=-1))
 
 
