@@ -147,9 +147,20 @@ def run_job(job: Job, progress: bool = False) -> dict:
 
 def run_sweep(jobs: list[Job], workers: int | None = None, progress: bool = False, ray_address=None,
               use_ray: bool = False) -> list[dict]:
-    """Every job, on `workers` local processes (or as Ray tasks), in the order given."""
+    """Every job, on `workers` local processes (or as Ray tasks), in the order given; a job whose
+    folder holds a finished run is read back here (checked against its config the same way), so that
+    resuming a sweep starts no process for it."""
     if use_ray:
         return _on_ray(jobs, progress, ray_address)
+    done = {j.name: run_job(j, progress) for j in jobs if (Path(j.out) / "result.json").exists()}
+    todo = [j for j in jobs if j.name not in done]
+    done.update(zip((j.name for j in todo), _on_processes(todo, workers, progress)))
+    return [done[j.name] for j in jobs]
+
+
+def _on_processes(jobs: list[Job], workers: int | None, progress: bool) -> list[dict]:
+    if not jobs:
+        return []
     workers = max(1, min(workers or os.cpu_count() or 1, len(jobs)))
     if workers == 1:
         return [run_job(j, progress) for j in jobs]
