@@ -38,8 +38,7 @@ import jax.numpy as jnp
 from .errors import ConfigError
 from .model import drive as dr
 from .model.drive import Drive
-
-GRAVITY = 9.81  # m/s²
+from .model.dynamics import GRAVITY  # m/s² (the dynamics' own: one value of g)
 # m: a run whose base travels less than this has no cost of transport. At 1 mm (before) an in-place
 # trot that drifted a few mm got a CoT of 34 (the zoo's A1, CROUCHED TROT): work divided by noise.
 # 5 cm is less than a tenth of what a trotting task covers after its ramp, and more than any drift.

@@ -27,6 +27,7 @@ import numpy as np
 
 from ..control.planner import GaitConfig, Reference, contact_schedule
 from ..errors import ConfigError
+from ..model.dynamics import GRAVITY
 from ..model.tree import joint_positions
 from ..files import read_toml
 from . import gaits, terrain
@@ -269,9 +270,9 @@ def _jump(t: Task, robot=None) -> tuple[float, float, float, float, float]:
     if rise <= 0:
         raise ConfigError(f"task {t.name}: jump_height = {t.jump_height:g} m is not above the take-off, {e:.3f} m over "
                           f"the stance height at this robot's scale")
-    v0 = math.sqrt(2 * 9.81 * rise)
+    v0 = math.sqrt(2 * GRAVITY * rise)
     tp = 2 * (d + e) / v0
-    end = GaitConfig().settle_time + 2 * (tc + tp) + 2 * v0 / 9.81
+    end = GaitConfig().settle_time + 2 * (tc + tp) + 2 * v0 / GRAVITY
     if end > t.steps * H:
         raise ConfigError(f"task {t.name}: its jump ends at {end:.2f} s, after the task's {t.steps * H:.2f} s")
     return (rise, d, e, tc, float(t.jump_distance))
