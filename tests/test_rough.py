@@ -90,14 +90,18 @@ def test_field_and_base_reference():
 
 def test_rough_normal():
     """The friction pyramid's normal is the field's: (−∂h/∂x, −∂h/∂y, 1) normalised, the gradient of
-    `rough_height` (fade included) by AD; exactly +z on a flat task, where the pyramid is the flat one."""
+    `rough_height` (fade included), here by central differences; exactly +z on a flat task, where the
+    pyramid is the flat one."""
     robot = get_robot("dog-v2")
     ref = tk.reference(_rough(0.02, 0.5), robot)
-    xy = jnp.asarray(np.random.default_rng(2).uniform([0.0, -1.0], [3.0, 1.0], (64, 2)))  # across the fade too
-    grad = jax.vmap(jax.grad(lambda p: pl.rough_height(p, ref.rough, ref.rough_span)))(xy)
-    n = jnp.concatenate([-grad, jnp.ones((64, 1))], axis=1)
-    np.testing.assert_allclose(pl.rough_normal(xy, ref.rough, ref.rough_span), n / jnp.linalg.norm(n, axis=1, keepdims=True),
-                               atol=1e-14)
+    xy = np.random.default_rng(2).uniform([0.0, -1.0], [3.0, 1.0], (64, 2))  # across the fade too
+    e = 1e-6 * np.eye(2)
+    grad = np.stack([(np.asarray(pl.rough_height(jnp.asarray(xy + d), ref.rough, ref.rough_span))
+                      - np.asarray(pl.rough_height(jnp.asarray(xy - d), ref.rough, ref.rough_span))) / 2e-6 for d in e], axis=1)
+    n = np.concatenate([-grad, np.ones((64, 1))], axis=1)
+    np.testing.assert_allclose(pl.rough_normal(jnp.asarray(xy), ref.rough, ref.rough_span),
+                               n / np.linalg.norm(n, axis=1, keepdims=True), atol=1e-9)
+    xy = jnp.asarray(xy)
     still = ref.rough.at[:, 0].set(0.0)  # a flat task's row in a set with rough ground: amplitudes 0
     np.testing.assert_array_equal(np.abs(pl.rough_normal(xy, still, ref.rough_span)), np.tile([0.0, 0.0, 1.0], (64, 1)))
     mu = WBCConfig().mu

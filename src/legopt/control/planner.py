@@ -494,11 +494,7 @@ def rough_height(xy, rough, span):
 def rough_normal(xy, rough, span):
     """Unit normal (..., 3) of the rough ground at xy (..., 2) (`rough_height`'s field, ground frame):
     (−∂h/∂x, −∂h/∂y, 1) normalised; exactly (0, 0, 1) where the field is flat."""
-    S, dS = _smootherstep((xy[..., 0] - span[..., 0]) / span[..., 1])[:2]
-    arg = jnp.sum(xy[..., None, :] * rough[..., 1:3], axis=-1) + rough[..., 3]
-    wave = jnp.sum(rough[..., 0] * jnp.sin(arg), axis=-1)
-    slope = S[..., None] * jnp.sum((rough[..., 0] * jnp.cos(arg))[..., None] * rough[..., 1:3], axis=-2)
-    slope = slope.at[..., 0].add(dS / span[..., 1] * wave)
+    slope = jax.grad(lambda p: jnp.sum(rough_height(p, rough, span)))(xy)  # (each point's height its own)
     n = jnp.concatenate([-slope, jnp.ones_like(slope[..., :1])], axis=-1)
     return n / jnp.linalg.norm(n, axis=-1, keepdims=True)
 
