@@ -97,11 +97,9 @@ def _hinge_constants(topo: Topology):
     return s, own
 
 
-def _joint_transforms(topo: Topology, geom: Geometry, q):
-    """Rotations parent → body (nb, 3, 3) and Plücker transforms X (nb, 6, 6), all hinges at once."""
-    axes = np.array(topo.axes, dtype=float)
-    Rrel = sp.rot_axis(axes, jnp.concatenate([jnp.zeros(1), q[7:]]))
-    return Rrel, sp.xform(jnp.swapaxes(Rrel, 1, 2), joint_positions(geom))
+def _rotations(topo: Topology, q):
+    """Rotations parent → body (nb, 3, 3), all hinges at once."""
+    return sp.rot_axis(np.array(topo.axes, dtype=float), jnp.concatenate([jnp.zeros(1), q[7:]]))
 
 
 def _by_body(topo: Topology, per_level):
@@ -109,31 +107,45 @@ def _by_body(topo: Topology, per_level):
     return jnp.concatenate(per_level)[_levels(topo).order]
 
 
+def _poses(topo: Topology, Rrel, r_joint, q):
+    """Orientations and origins of every body in the world, level by level (the base's first)."""
+    R, p = [sp.quat_to_rot(q[3:7] / jnp.linalg.norm(q[3:7]))[None]], [q[None, :3]]
+    for bodies, par in zip(_levels(topo).bodies, _levels(topo).parent_slot):
+        Rp = R[-1][par]
+        R.append(Rp @ Rrel[bodies])
+        p.append(p[-1][par] + jnp.einsum("kij,kj->ki", Rp, r_joint[bodies]))
+    return R, p
+
+
+def poses(topo: Topology, geom: Geometry, q):
+    """(R, p) of every body, as in `kinematics`, without its Jacobians: what positions need (the stance
+    solve and the loop checks trace this many times, under jvp and vmap)."""
+    return tuple(_by_body(topo, x) for x in _poses(topo, _rotations(topo, q), joint_positions(geom), q))
+
+
 def kinematics(topo: Topology, geom: Geometry, q, u=None) -> Kinematics:
-    """Positions, transforms, Jacobians, velocities and bias accelerations of every body."""
-    nv = topo.nv
-    u = jnp.zeros(nv) if u is None else u
+    """Positions, transforms, Jacobians, velocities and bias accelerations of every body (u = None: at
+    rest, where the velocities and bias accelerations are exactly zero and are not traced)."""
     lv = _levels(topo)
     cols = _branch_columns(topo)
     s, own = _hinge_constants(topo)
     r_joint = joint_positions(geom)
-    Rrel, X = _joint_transforms(topo, geom, q)
+    Rrel = _rotations(topo, q)
+    X = sp.xform(jnp.swapaxes(Rrel, 1, 2), r_joint)  # Plücker transforms parent → body (nb, 6, 6)
+    R, p = _poses(topo, Rrel, r_joint, q)
+    S0 = jnp.block([[jnp.zeros((3, 3)), jnp.eye(3)], [R[0][0].T, jnp.zeros((3, 3))]])
+    J = [jnp.concatenate([S0, jnp.zeros((6, cols.shape[1] - 6))], axis=1)[None]]
+    for bodies, par in zip(lv.bodies, lv.parent_slot):
+        J.append(X[bodies] @ J[-1][par] + own[bodies])
+    if u is None:
+        rest = jnp.zeros((topo.nb, 6))
+        return Kinematics(*(_by_body(topo, x) for x in (R, p)), X, _by_body(topo, J), rest, rest)
     qd = jnp.concatenate([jnp.zeros(1), u[6:]])
     u_branch = jnp.concatenate([u, jnp.zeros(1)])[cols]  # (nb, width): u in each body's layout
-
-    R0 = sp.quat_to_rot(q[3:7] / jnp.linalg.norm(q[3:7]))
-    S0 = jnp.block([[jnp.zeros((3, 3)), jnp.eye(3)], [R0.T, jnp.zeros((3, 3))]])
-    J0 = jnp.concatenate([S0, jnp.zeros((6, cols.shape[1] - 6))], axis=1)
     v0 = S0 @ u[:6]
-    a0 = jnp.concatenate([jnp.zeros(3), -jnp.cross(v0[:3], v0[3:])])
-
-    R, p, J, v, a = [R0[None]], [q[None, :3]], [J0[None]], [v0[None]], [a0[None]]
-    for bodies, par in zip(lv.bodies, lv.parent_slot):
-        Rp = R[-1][par]
-        R.append(Rp @ Rrel[bodies])
-        p.append(p[-1][par] + jnp.einsum("kij,kj->ki", Rp, r_joint[bodies]))
-        J.append(X[bodies] @ J[-1][par] + own[bodies])
-        v.append(jnp.einsum("kij,kj->ki", J[-1], u_branch[bodies]))
+    v, a = [v0[None]], [jnp.concatenate([jnp.zeros(3), -jnp.cross(v0[:3], v0[3:])])[None]]
+    for bodies, par, Jb in zip(lv.bodies, lv.parent_slot, J[1:]):
+        v.append(jnp.einsum("kij,kj->ki", Jb, u_branch[bodies]))
         # a_i = X_i a_λ + v_i × s_i q̇_i (the hinge's own rate: its velocity-product term)
         a.append(jnp.einsum("kij,kj->ki", X[bodies], a[-1][par]) + sp.cross_motion(v[-1], s[bodies] * qd[bodies, None]))
     return Kinematics(*(_by_body(topo, x) for x in (R, p)), X, *(_by_body(topo, x) for x in (J, v, a)))
@@ -148,10 +160,10 @@ def _expand(topo: Topology, local, idx):
 
 def site_positions(topo: Topology, geom: Geometry, q, kin: Kinematics | None = None):
     """World positions of all sites, (ns, 3)."""
-    kin = kinematics(topo, geom, q) if kin is None else kin
+    R, p = poses(topo, geom, q) if kin is None else (kin.R, kin.p)
     b = jnp.array(topo.site_bodies)
     r = site_positions_local(geom)
-    return kin.p[b] + jnp.einsum("sij,sj->si", kin.R[b], r)
+    return p[b] + jnp.einsum("sij,sj->si", R[b], r)
 
 
 def site_jacobians(topo: Topology, geom: Geometry, kin: Kinematics, sites):

@@ -8,6 +8,7 @@ B-coordinates and r is B's origin expressed in A.
 from __future__ import annotations
 
 import jax.numpy as jnp
+import numpy as np
 
 
 def skew(v):
@@ -53,15 +54,12 @@ def spatial_inertia(mass, com, inertia_com):
 
 
 def quat_to_rot(quat):
-    """Rotation matrix of a unit quaternion (w, x, y, z) — MuJoCo's convention."""
-    w, x, y, z = quat[0], quat[1], quat[2], quat[3]
-    return jnp.array(
-        [
-            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
-        ]
-    )
+    """Rotation matrix of a unit quaternion (w, x, y, z) — MuJoCo's convention: 1 − 2(y² + z²) …
+    on the diagonal, 2(xy − wz) … off it, as whole arrays (a rollout traces this in every step)."""
+    w, v = quat[0], quat[1:]
+    s = v * v
+    diag = 1 - 2 * (jnp.roll(s, -1) + jnp.roll(s, 1))  # y² + z², z² + x², x² + y²
+    return jnp.where(np.eye(3, dtype=bool), jnp.diag(diag), 2 * (v[:, None] * v[None, :] + w * skew(v)))
 
 
 def quat_mul(a, b):

@@ -32,10 +32,10 @@ def full_q(qj, height):
     return jnp.concatenate([jnp.array([0.0, 0.0, height, 1.0, 0.0, 0.0, 0.0]), qj])
 
 
-def stance_residual(robot: Robot, p, qj):
-    """f0 restricted to positions (velocities are zero): loops, feet under hips, HAA = 0."""
+def stance_residual(robot: Robot, geom, qj):
+    """f0 restricted to positions (velocities are zero): loops, feet under hips, HAA = 0 (geom:
+    `robot.build(p)`)."""
     topo = robot.topology
-    geom = robot.build(p)
     q = full_q(qj, robot.nominal_height)
     feet = dyn.site_positions(topo, geom, q)[jnp.array(topo.feet)]
     hips_world = joint_positions(geom)[jnp.array(topo.hip_bodies)] + q[:3]
@@ -50,15 +50,21 @@ def stance_residual(robot: Robot, p, qj):
 
 
 def _newton(f, x0):
+    def both(y):
+        r = f(y)
+        return r, r
+
     def step(_, x):
-        return x - jnp.linalg.solve(jax.jacfwd(f)(x), f(x))
+        J, r = jax.jacfwd(both, has_aux=True)(x)  # f traced once for its value and its Jacobian
+        return x - jnp.linalg.solve(J, r)
 
     return jax.lax.fori_loop(0, NEWTON_ITERATIONS, step, x0)
 
 
 def stance_angles(robot: Robot, p, guess):
     """Hinge angles of the stance pose; derivatives w.r.t. p by the implicit function theorem."""
-    f = lambda qj: stance_residual(robot, p, qj)  # noqa: E731
+    geom = robot.build(p)  # closed over: custom_root differentiates through it to p
+    f = lambda qj: stance_residual(robot, geom, qj)  # noqa: E731
     tangent_solve = lambda g, y: jnp.linalg.solve(jax.jacfwd(g)(y), y)  # noqa: E731
     return jax.lax.custom_root(f, jax.lax.stop_gradient(guess), lambda f_, x0: _newton(f_, x0), tangent_solve)
 
@@ -135,5 +141,5 @@ def _stance_quantities(robot: Robot, p, guess):
     for q in (full_q(guess, robot.nominal_height), q0):
         kin = dyn.kinematics(topo, geom, q)
         points += [kin.p, dyn.site_positions(topo, geom, q, kin)]
-    return (q0, stance_residual(robot, p, q0[7:]), loops.closure(topo, geom, q0),
+    return (q0, stance_residual(robot, geom, q0[7:]), loops.closure(topo, geom, q0),
             loops.loop_jacobian(topo, geom, q0), tuple(points))
