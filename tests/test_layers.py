@@ -22,7 +22,7 @@ ALLOWED = {
     "designs": {"model", "errors", "files"},
     "sim": {"model", "control", "designs", "metrics", "errors", "files"},
     "export": {"model", "designs", "sim", "errors"},
-    "optimize": {"model", "control", "designs", "sim", "metrics", "export"} | LEAVES,
+    "optimize": {"model", "control", "designs", "sim", "metrics", "export", "validate"} | LEAVES,
     "validate": {"model", "control", "designs", "sim", "metrics", "export"} | LEAVES,
     "report": {"model", "control", "designs", "sim", "metrics", "export", "optimize", "validate"} | LEAVES,
     "cli": {"model", "control", "designs", "sim", "metrics", "export", "optimize", "validate", "report"} | LEAVES,

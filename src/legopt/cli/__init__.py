@@ -177,6 +177,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--method", default=None, choices=list(METHODS),
                    help="lbfgs (default): L-BFGS-B from --init; cma: CMA-ES alone; cma+lbfgs: CMA-ES, then "
                         "L-BFGS-B from its best design")
+    p.add_argument("--refuse-falls", action="store_const", const=True, default=None,
+                   help="refuse trial points that fall in MuJoCo on a task where the initial design stands "
+                        "(one MuJoCo run per task and point)")
     p.add_argument("--generations", type=_count, default=None, help="CMA-ES generations (default 20)")
     p.add_argument("--sigma", type=_positive, default=None,
                    help="CMA-ES's initial step, a fraction of each parameter's range (default 0.1)")

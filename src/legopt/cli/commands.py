@@ -288,6 +288,7 @@ def _resume_conflicts(args, cfg) -> list[str]:
               "--max-iter": cfg.options.max_iter, "--mode": cfg.options.mode,
               "--task-workers": cfg.options.task_workers, "--method": cfg.options.method,
               "--generations": cfg.options.generations, "--sigma": cfg.options.sigma,
+              "--refuse-falls": cfg.options.refuse_falls,
               "--scenarios": tuple(cfg.spec.scenarios), "--robust": cfg.spec.robust if cfg.spec.scenarios else None,
               "--slip-weight": cfg.spec.slip_weight}
     given = {"--robot": None if args.robot is None else get_robot(args.robot).name, "--metric": args.metric,
@@ -295,7 +296,7 @@ def _resume_conflicts(args, cfg) -> list[str]:
              "--fix": None if args.fix is None else tuple(sorted(args.fix)), "--max-iter": args.max_iter,
              "--control": None if args.control is None else tuple(args.control),
              "--mode": args.mode, "--task-workers": args.task_workers, "--method": args.method,
-             "--generations": args.generations, "--sigma": args.sigma,
+             "--generations": args.generations, "--sigma": args.sigma, "--refuse-falls": args.refuse_falls,
              "--scenarios": None if args.scenarios is None else _read_scenarios(args.scenarios),
              "--robust": args.robust, "--slip-weight": args.slip_weight}
     out = [f"{k} {_show(v)} (the run has {_show(stored[k])})" for k, v in given.items()
@@ -326,7 +327,8 @@ def _run_file(args) -> dict:
         raise ConfigError("optimize needs a run folder: --out, or out = … in the --config file")
     options = dict(file.get("options") or {})
     for key, value in (("max_iter", args.max_iter), ("mode", args.mode), ("task_workers", args.task_workers),
-                       ("method", args.method), ("generations", args.generations), ("sigma", args.sigma)):
+                       ("method", args.method), ("generations", args.generations), ("sigma", args.sigma),
+                       ("refuse_falls", args.refuse_falls)):
         if value is not None:
             options[key] = value
     if (args.robust is not None or args.slip_weight is not None) and not args.scenarios:
@@ -352,7 +354,7 @@ def optimize(args, outputs: Outputs) -> dict:
         conflicts = _resume_conflicts(args, cfg)
         stored = dataclasses.asdict(cfg.options)
         conflicts += [f"[optimizer] {k} = {v!r} (the run has {stored.get(k)!r})"
-                      for k, v in extra["options"].items() if k not in ("max_iter", "mode", "task_workers", "method", "generations", "sigma")
+                      for k, v in extra["options"].items() if k not in ("max_iter", "mode", "task_workers", "method", "generations", "sigma", "refuse_falls")
                       and stored.get(k) != v]
         if conflicts:
             raise RunError(f"--resume continues {args.out} with its own configuration, but "

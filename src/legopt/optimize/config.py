@@ -58,6 +58,9 @@ class Options:
     # step sigma (1 = a parameter's whole range), `population` designs a generation (None: 4 + 3 ln n),
     # for `generations` generations, from `seed` (so a resumed run retraces it).
     method: str = "lbfgs"
+    # refuse every trial point that falls in MuJoCo on a task where the initial design stands there
+    # (optimize/guard.py: the validation loop in the nominal world, one run per task and point)
+    refuse_falls: bool = False
     generations: int = 20
     population: int | None = None
     sigma: float = 0.1
@@ -83,6 +86,8 @@ class Options:
             v = getattr(self, name)
             if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0:
                 raise ConfigError(f"{name} must be a finite number ≥ 0, got {v!r}")
+        if not isinstance(self.refuse_falls, bool):
+            raise ConfigError(f"refuse_falls must be true or false, got {self.refuse_falls!r}")
         if self.refused_step is not None and not 0.0 < self.refused_step < 0.5:
             # θ ≥ 0.5 would give a refused point a value ≤ f_k, which the Armijo test could accept
             raise ConfigError(f"refused_step must lie in (0, 0.5), got {self.refused_step}")

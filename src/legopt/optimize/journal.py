@@ -64,9 +64,10 @@ def rejection(aux: dict, value: float, grad, limits) -> str | None:
 class Journal:
     """SciPy's fun(z) → (f, ∇f): memoised, journaled, replayed on resume, rejecting bad points."""
 
-    def __init__(self, obj, mode, store: RunStore, progress, refused_step=None, limits=(None, None)):
+    def __init__(self, obj, mode, store: RunStore, progress, refused_step=None, limits=(None, None), guard=None):
         self.obj, self.mode, self.store, self.progress = obj, mode, store, progress
         self.refused_step, self.limits = refused_step, limits
+        self.guard = guard  # p → why it is refused, or None (optimize/guard.py: falls in MuJoCo)
         self.origin = None  # the last iterate: where the current line search starts (set by _optimize)
         lo, hi = obj.robot.bounds()
         idx = [obj.robot.names.index(n) for n in obj.free]
@@ -101,12 +102,15 @@ class Journal:
         t0 = time.perf_counter()
         try:
             value, aux, grad = self.obj.value_and_grad(x, self.mode)
-            reason = rejection(aux, value, grad, self.limits)
+            reason = rejection(aux, value, grad, self.limits) or self._guarded(x)
         except InfeasibleDesignError as e:
             value, aux, grad, reason = None, {}, None, str(e)
         rec = self._entry(len(self.records), z, x, (value, aux, grad), reason)
         rec["wall_s"] = time.perf_counter() - t0
         return rec
+
+    def _guarded(self, x):
+        return None if self.guard is None else self.guard(np.asarray(self.obj.full(x)))
 
     def record(self, z) -> dict:
         z = np.asarray(z, dtype=float)
@@ -150,7 +154,7 @@ class Journal:
             each = (time.perf_counter() - t0) / len(Z)
             out = []
             for k, (z, x, r) in enumerate(zip(Z, X, res)):
-                reason = r.get("error") or rejection(r["aux"], r["L"], np.zeros(1), self.limits)
+                reason = r.get("error") or rejection(r["aux"], r["L"], np.zeros(1), self.limits) or self._guarded(x)
                 rec = self._entry(n + k, z, x, (r.get("L"), r.get("aux", {}), None), reason, phase="cma")
                 rec["wall_s"] = each
                 self.store.append_evaluation(rec)

@@ -76,8 +76,14 @@ def _optimize(store: RunStore, progress, objective) -> dict:
 
 def _run(store: RunStore, cfg, obj, progress) -> dict:
     store.repair()  # a kill may have torn the last journal line
+    guard = None
+    if cfg.options.refuse_falls:
+        from .guard import FallGuard
+
+        progress("MuJoCo: the initial design on every task (trial points that fall where it stands are refused)")
+        guard = FallGuard(cfg.robot, cfg.spec, cfg.p0, progress)
     fun = Journal(obj, cfg.options.mode, store, progress, cfg.options.refused_step,
-                  (cfg.options.max_loop_gap, cfg.options.max_stance_error))
+                  (cfg.options.max_loop_gap, cfg.options.max_stance_error), guard)
     logged = store.iterations()
     if fun.journal:
         progress(f"{store.path}: resuming — replaying {len(fun.journal)} journaled evaluations")

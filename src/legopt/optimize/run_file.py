@@ -114,7 +114,7 @@ def parse(data: dict, here: Path, where: str, keys=TOP) -> dict:
     fields = {f.name: f.type for f in dataclasses.fields(Options)}
     opt = data.get("optimizer", {})
     _unknown(opt, fields, f"{where}: [optimizer]")
-    kinds = {"int": int, "float": float, "float | None": float, "str": str, "int | None": int}
+    kinds = {"int": int, "float": float, "float | None": float, "str": str, "int | None": int, "bool": bool}
     out["options"] = {k: _typed(v, kinds[str(fields[k])], f"{where}: optimizer.{k}") for k, v in opt.items()}
     bar = data.get("barrier", {})
     _unknown(bar, BARRIER, f"{where}: [barrier]")
