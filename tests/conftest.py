@@ -52,8 +52,8 @@ def _release_compiled_functions():
 # than the 4th), then one to whichever is nearly done; the short files come last and fill the gaps.
 LONGEST_FIRST = ("test_zoo", "test_imported", "test_gradients", "test_batch", "test_split", "test_control_params",
                  "test_report", "test_sweep", "test_validate", "test_terrain", "test_controller", "test_cli_contract",
-                 "test_scenarios_sim", "test_mpc", "test_gaits", "test_run_file", "test_guard", "test_design_derivatives", "test_optimize",
-                 "test_stairs", "test_rough", "test_scenarios", "test_dynamics_mujoco")
+                 "test_scenarios_sim", "test_mpc", "test_gaits", "test_run_file", "test_guard", "test_design_derivatives",
+                 "test_optimize", "test_stairs", "test_rough", "test_scenarios", "test_dynamics_mujoco")
 
 
 def pytest_collection_modifyitems(items):
