@@ -104,16 +104,16 @@ def _rotations(topo: Topology, q):
 
 def _by_body(topo: Topology, per_level):
     """The rows of each level (the base's first), in body order."""
-    return jnp.concatenate(per_level)[_levels(topo).order]
+    return sp.rows(jnp.concatenate(per_level), _levels(topo).order)
 
 
 def _poses(topo: Topology, Rrel, r_joint, q):
     """Orientations and origins of every body in the world, level by level (the base's first)."""
     R, p = [sp.quat_to_rot(q[3:7] / jnp.linalg.norm(q[3:7]))[None]], [q[None, :3]]
     for bodies, par in zip(_levels(topo).bodies, _levels(topo).parent_slot):
-        Rp = R[-1][par]
-        R.append(Rp @ Rrel[bodies])
-        p.append(p[-1][par] + jnp.einsum("kij,kj->ki", Rp, r_joint[bodies]))
+        Rp = sp.rows(R[-1], par)
+        R.append(Rp @ sp.rows(Rrel, bodies))
+        p.append(sp.rows(p[-1], par) + jnp.einsum("kij,kj->ki", Rp, sp.rows(r_joint, bodies)))
     return R, p
 
 
@@ -136,18 +136,19 @@ def kinematics(topo: Topology, geom: Geometry, q, u=None) -> Kinematics:
     S0 = jnp.block([[jnp.zeros((3, 3)), jnp.eye(3)], [R[0][0].T, jnp.zeros((3, 3))]])
     J = [jnp.concatenate([S0, jnp.zeros((6, cols.shape[1] - 6))], axis=1)[None]]
     for bodies, par in zip(lv.bodies, lv.parent_slot):
-        J.append(X[bodies] @ J[-1][par] + own[bodies])
+        J.append(sp.rows(X, bodies) @ sp.rows(J[-1], par) + own[bodies])
     if u is None:
         rest = jnp.zeros((topo.nb, 6))
         return Kinematics(*(_by_body(topo, x) for x in (R, p)), X, _by_body(topo, J), rest, rest)
     qd = jnp.concatenate([jnp.zeros(1), u[6:]])
-    u_branch = jnp.concatenate([u, jnp.zeros(1)])[cols]  # (nb, width): u in each body's layout
+    u_branch = sp.rows(jnp.concatenate([u, jnp.zeros(1)]), cols)  # (nb, width): u in each body's layout
     v0 = S0 @ u[:6]
     v, a = [v0[None]], [jnp.concatenate([jnp.zeros(3), -jnp.cross(v0[:3], v0[3:])])[None]]
     for bodies, par, Jb in zip(lv.bodies, lv.parent_slot, J[1:]):
-        v.append(jnp.einsum("kij,kj->ki", Jb, u_branch[bodies]))
+        v.append(jnp.einsum("kij,kj->ki", Jb, sp.rows(u_branch, bodies)))
         # a_i = X_i a_λ + v_i × s_i q̇_i (the hinge's own rate: its velocity-product term)
-        a.append(jnp.einsum("kij,kj->ki", X[bodies], a[-1][par]) + sp.cross_motion(v[-1], s[bodies] * qd[bodies, None]))
+        a.append(jnp.einsum("kij,kj->ki", sp.rows(X, bodies), sp.rows(a[-1], par))
+                 + sp.cross_motion(v[-1], s[bodies] * sp.rows(qd, bodies)[:, None]))
     return Kinematics(*(_by_body(topo, x) for x in (R, p)), X, *(_by_body(topo, x) for x in (J, v, a)))
 
 
@@ -161,9 +162,9 @@ def _expand(topo: Topology, local, idx):
 def site_positions(topo: Topology, geom: Geometry, q, kin: Kinematics | None = None):
     """World positions of all sites, (ns, 3)."""
     R, p = poses(topo, geom, q) if kin is None else (kin.R, kin.p)
-    b = jnp.array(topo.site_bodies)
+    b = np.array(topo.site_bodies)
     r = site_positions_local(geom)
-    return p[b] + jnp.einsum("sij,sj->si", R[b], r)
+    return sp.rows(p, b) + jnp.einsum("sij,sj->si", sp.rows(R, b), r)
 
 
 def site_jacobians(topo: Topology, geom: Geometry, kin: Kinematics, sites):
@@ -172,9 +173,9 @@ def site_jacobians(topo: Topology, geom: Geometry, kin: Kinematics, sites):
     A site at r in body b moves with v_b + ω_b × r (body coordinates), turned into the world by R_b.
     """
     b = np.array([topo.site_bodies[s] for s in sites])
-    r = site_positions_local(geom)[np.array(sites)]
-    Jb = kin.J[b]
-    local = kin.R[b] @ (Jb[:, 3:] - sp.skew(r) @ Jb[:, :3])  # (k, 3, width)
+    r = sp.rows(site_positions_local(geom), np.array(sites))
+    Jb = sp.rows(kin.J, b)
+    local = sp.rows(kin.R, b) @ (Jb[:, 3:] - sp.skew(r) @ Jb[:, :3])  # (k, 3, width)
     cols = _branch_columns(topo)[b]
     k, n = len(sites), topo.nv
     out = jnp.zeros((k, 3, n + 1)).at[np.arange(k)[:, None, None], np.arange(3)[None, :, None], cols[:, None, :]].add(local)
@@ -184,11 +185,12 @@ def site_jacobians(topo: Topology, geom: Geometry, kin: Kinematics, sites):
 def site_bias_accelerations(topo: Topology, geom: Geometry, kin: Kinematics, sites):
     """J̇u of the given sites, (k, 3): their world acceleration at u̇ = 0."""
     b = np.array([topo.site_bodies[s] for s in sites])
-    r = site_positions_local(geom)[np.array(sites)]
-    w, v = kin.v[b, :3], kin.v[b, 3:]
-    al, a = kin.a_bias[b, :3], kin.a_bias[b, 3:]
+    r = sp.rows(site_positions_local(geom), np.array(sites))
+    vb, ab = sp.rows(kin.v, b), sp.rows(kin.a_bias, b)
+    w, v = vb[:, :3], vb[:, 3:]
+    al, a = ab[:, :3], ab[:, 3:]
     acc = a + jnp.cross(al, r) + jnp.cross(w, v + jnp.cross(w, r))
-    return jnp.einsum("kij,kj->ki", kin.R[b], acc)
+    return jnp.einsum("kij,kj->ki", sp.rows(kin.R, b), acc)
 
 
 def spatial_inertias(geom: Geometry):
@@ -224,16 +226,16 @@ def rnea(topo: Topology, geom: Geometry, q, u, udot, gravity=True, kin: Kinemati
     qdd = jnp.concatenate([jnp.zeros(1), udot[6:]])
     a = [(kin.a_bias[0] + S0 @ udot[:6] + g)[None]]
     for bodies, parents, par in zip(lv.bodies, lv.parents, lv.parent_slot):
-        X = kin.X[bodies]
+        X = sp.rows(kin.X, bodies)
         # a_bias[i] − X a_bias[λ] is the velocity-product term v_i × S_i q̇_i of the recursion.
-        vp = kin.a_bias[bodies] - jnp.einsum("kij,kj->ki", X, kin.a_bias[parents])
-        a.append(jnp.einsum("kij,kj->ki", X, a[-1][par]) + vp + s[bodies] * qdd[bodies, None])
+        vp = sp.rows(kin.a_bias, bodies) - jnp.einsum("kij,kj->ki", X, sp.rows(kin.a_bias, parents))
+        a.append(jnp.einsum("kij,kj->ki", X, sp.rows(a[-1], par)) + vp + s[bodies] * sp.rows(qdd, bodies)[:, None])
     a = _by_body(topo, a)
     Iv = jnp.einsum("kij,kj->ki", I, kin.v)
     f = jnp.einsum("kij,kj->ki", I, a) + sp.cross_force(kin.v, Iv)
     # backward pass, deepest level first: f_λ += X_iᵀ f_i
     for bodies, parents in zip(reversed(lv.bodies), reversed(lv.parents)):
-        f = f.at[parents].add(jnp.einsum("kji,kj->ki", kin.X[bodies], f[bodies]))
+        f = f.at[parents].add(jnp.einsum("kji,kj->ki", sp.rows(kin.X, bodies), sp.rows(f, bodies)))
     tau = jnp.einsum("ki,ki->k", s[1:], f[1:])
     out = jnp.concatenate([S0.T @ f[0], tau])
     if geom.drive is not None:  # the reflected rotors, as in mass_matrix
@@ -312,7 +314,7 @@ def dynamics(topo: Topology, geom: Geometry, q, u, gravity=None) -> Dynamics:
     return Dynamics(
         M=M,
         h=h,
-        feet_pos=site_positions(topo, geom, q, kin)[jnp.array(topo.feet)],
+        feet_pos=sp.rows(site_positions(topo, geom, q, kin), np.array(topo.feet)),
         feet_vel=J @ u,
         J_feet=J,
         Jdu_feet=site_bias_accelerations(topo, geom, kin, topo.feet),

@@ -21,6 +21,7 @@ import jax.numpy as jnp
 import numpy as np
 from jax.scipy.linalg import cho_factor, cho_solve
 
+from . import spatial as sp
 from .tree import PITCH_AXIS, Geometry, Topology
 
 
@@ -97,7 +98,7 @@ def _padded(topo: Topology) -> _Padded:
 def _terms(topo: Topology, geom: Geometry, q):
     """Absolute angles α = Θq + θ and lengths ℓ of every term, (L, T) each."""
     pad = _padded(topo)
-    polar = jnp.concatenate([geom.site_polar, geom.joint_polar])[pad.polar_index]
+    polar = sp.rows(jnp.concatenate([geom.site_polar, geom.joint_polar]), pad.polar_index)
     alpha = jnp.einsum("ltj,j->lt", pad.theta_rows, q[7:]) + polar[..., 1] + pad.offset
     return alpha, polar[..., 0] * pad.used
 

@@ -9,13 +9,34 @@ from __future__ import annotations
 
 import jax.numpy as jnp
 import numpy as np
+from jax import lax
+
+
+def rows(x, idx):
+    """x[idx] for a static, in-range index array `idx` (numpy; any shape) along x's first axis, as one
+    gather (or a slice, for a run of consecutive rows). `x[idx]` itself adds JAX's wrap of negative
+    indices (an add and a select per gather): a tenth of a rollout step's equations went to them, and a
+    step is traced under every transform (model/dynamics.py's recursions index by level)."""
+    idx = np.asarray(idx)
+    if isinstance(x, np.ndarray):
+        return x[idx]
+    if idx.ndim == 1 and idx.size and np.array_equal(idx, idx[0] + np.arange(idx.size)):
+        return lax.slice_in_dim(x, int(idx[0]), int(idx[0]) + idx.size)
+    dn = lax.GatherDimensionNumbers(offset_dims=tuple(range(idx.ndim, idx.ndim + x.ndim - 1)),
+                                    collapsed_slice_dims=(0,), start_index_map=(0,))
+    return lax.gather(x, idx.astype(np.int32)[..., None], dn, (1,) + x.shape[1:],
+                      mode=lax.GatherScatterMode.PROMISE_IN_BOUNDS)
+
+
+# [e_k]× for the unit vectors: [v]× = Σ_k v_k [e_k]× (entries ±v_k or 0, exactly)
+_SKEW = -np.einsum("ijk->kij", np.array([[[(i - j) * (j - k) * (k - i) / 2 for k in range(3)] for j in range(3)]
+                                         for i in range(3)]))
 
 
 def skew(v):
-    """[v]× such that skew(v) @ w == cross(v, w); batched over leading axes, (…, 3) → (…, 3, 3)."""
-    x, y, z = v[..., 0], v[..., 1], v[..., 2]
-    o = jnp.zeros_like(x)
-    return jnp.stack([jnp.stack([o, -z, y], -1), jnp.stack([z, o, -x], -1), jnp.stack([-y, x, o], -1)], -2)
+    """[v]× such that skew(v) @ w == cross(v, w); batched over leading axes, (…, 3) → (…, 3, 3). One
+    contraction with a constant (a stack of slices was 20 equations, and a step takes eight)."""
+    return jnp.einsum("...k,kij->...ij", v, _SKEW)
 
 
 def rot_axis(axis, angle):

@@ -23,6 +23,7 @@ from ..control.step import control_step, controller, initial_state as control_st
 from ..errors import ConfigError
 from ..model import dynamics as dyn
 from ..model import loops
+from ..model import spatial as sp
 from . import plant
 from . import scenarios as sc
 from .initial_state import initial_state
@@ -40,7 +41,7 @@ def project(topo, geom, q, feet_target, stance):
     simulator projects it back, as it does the loops; MuJoCo's soft contacts do their own.
     """
     kin = dyn.kinematics(topo, geom, q)
-    feet = dyn.site_positions(topo, geom, q, kin)[jnp.array(topo.feet)]
+    feet = sp.rows(dyn.site_positions(topo, geom, q, kin), np.array(topo.feet))
     m = jnp.repeat(stance, 3)
     rows = [m[:, None] * dyn.site_jacobians(topo, geom, kin, topo.feet).reshape(-1, topo.nv)]
     res = [m * (feet - feet_target).reshape(-1)]
@@ -90,7 +91,7 @@ def simulate(problem, p, guess, ref: pl.Reference, x0=None, world: sc.Disturbanc
     q0 = initial_state(robot, p, guess)[0] if x0 is None else x0
     u0 = jnp.zeros(topo.nv, q0.dtype)  # (initial_state's: the stance is at rest)
     ctrl = controller(problem, geom, ref, q0[:3])
-    feet0 = dyn.site_positions(topo, geom, q0)[jnp.array(topo.feet)]
+    feet0 = sp.rows(dyn.site_positions(topo, geom, q0), np.array(topo.feet))
     world = None if world is None else plant.Plant(problem, geom, world, ref.gravity)
 
     def step(carry, k, replan=True):
