@@ -64,9 +64,10 @@ def rejection(aux: dict, value: float, grad, limits) -> str | None:
 class Journal:
     """SciPy's fun(z) → (f, ∇f): memoised, journaled, replayed on resume, rejecting bad points."""
 
-    def __init__(self, obj, mode, store: RunStore, progress, refused_step=None, limits=(None, None), guard=None):
-        self.obj, self.mode, self.store, self.progress = obj, mode, store, progress
-        self.refused_step, self.limits = refused_step, limits
+    def __init__(self, obj, options, store: RunStore, progress, guard=None):
+        """options: the run's `config.Options` (its gradient mode, refused_step and the rollout's limits)."""
+        self.obj, self.mode, self.store, self.progress = obj, options.mode, store, progress
+        self.refused_step, self.limits = options.refused_step, (options.max_loop_gap, options.max_stance_error)
         self.guard = guard  # p → why it is refused, or None (optimize/guard.py: falls in MuJoCo)
         self.origin = None  # the last iterate: where the current line search starts (set by _optimize)
         lo, hi = obj.robot.bounds()

@@ -82,8 +82,7 @@ def _run(store: RunStore, cfg, obj, progress) -> dict:
 
         progress("MuJoCo: the initial design on every task (trial points that fall where it stands are refused)")
         guard = FallGuard(cfg.robot, cfg.spec, cfg.p0, progress)
-    fun = Journal(obj, cfg.options.mode, store, progress, cfg.options.refused_step,
-                  (cfg.options.max_loop_gap, cfg.options.max_stance_error), guard)
+    fun = Journal(obj, cfg.options, store, progress, guard)
     logged = store.iterations()
     if fun.journal:
         progress(f"{store.path}: resuming — replaying {len(fun.journal)} journaled evaluations")
