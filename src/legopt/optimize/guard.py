@@ -11,7 +11,8 @@ already falls on is told, not held against the designs (the run would not start 
 guard keeps what stands standing, it does not make a falling task stand.
 
 The fall is binary, so it refuses; it adds no gradient. Its price is a MuJoCo run per task and
-trial point (~1 s per task of 508 steps on Dog V2, measured in `tests/test_guard.py`'s run).
+trial point (0.8 s per trotting task of 508 steps on Dog V3; the guarded co-design in docs/results.md
+took 13 s an evaluation against 1.6 s unguarded).
 """
 
 from __future__ import annotations
